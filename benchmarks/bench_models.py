@@ -48,7 +48,7 @@ def main() -> None:
     from platform_suspension.excitation import excavator_cabin
     from platform_suspension.simulation import simulate, simulate_batch
     from platform_suspension.simulation.reference import simulate_reference
-    from platform_suspension.suspensions import MRBoucWen, MRLuGre, Passive, Skyhook
+    from platform_suspension.models import MRBoucWen, MRLuGre, Passive, Skyhook
 
     console = Console(highlight=False, width=150)
     t0 = time.perf_counter()

@@ -5,7 +5,7 @@ import pytest
 from platform_suspension.study import load_study
 from platform_suspension.study.calibration import CALIBRATED_SETS, DAMPERS_COMMAND, PARENT_SETS, mr_improvement
 from platform_suspension.study.reproduction import default_record
-from platform_suspension.suspensions import DEFAULT_BOUC_WEN_SET, DEFAULT_LUGRE_SET, MRBoucWen, MRLuGre, load_parameter_set
+from platform_suspension.models import DEFAULT_BOUC_WEN_SET, DEFAULT_LUGRE_SET, MRBoucWen, MRLuGre, load_parameter_set
 
 
 #: Shown when a stored value no longer matches a recomputation: the code changed since the calibration.

@@ -48,7 +48,7 @@ def test_default_record_reproduces_the_papers_passive_acceleration_at_the_papers
     paper = STUDY.paper["passive"][direction]
     mass = STUDY.directions[direction].mass_kg
     record = excavator_cabin()
-    from platform_suspension.suspensions import Passive
+    from platform_suspension.models import Passive
 
     m = simulate_batch(Passive(paper["k"], paper["c"]), {"k": np.array([paper["k"]])}, mass,
                        record.axis(direction), STUDY.integration_time_s, start=STUDY.window_start_s)

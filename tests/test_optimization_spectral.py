@@ -58,7 +58,7 @@ def test_simulated_passive_unit_matches_the_analytic_spectral_integrals():
     """Time-domain engine vs quadrature of |Wd T|^2 G and |H_r|^2 G over the band (white noise)."""
     from platform_suspension.excitation import from_arrays
     from platform_suspension.simulation import simulate_batch
-    from platform_suspension.suspensions import Passive
+    from platform_suspension.models import Passive
 
     fs, seconds, f1, f2, g0 = 400.0, 120.0, 1.5, 60.0, 2e-3
     acc = _flat_noise(fs, seconds, f1, f2, g0, seed=11)

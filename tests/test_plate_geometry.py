@@ -5,7 +5,7 @@ import pytest
 from scipy.linalg import eigh
 
 from platform_suspension.errors import InputError
-from platform_suspension.suspensions.plate import (
+from platform_suspension.models.plate import (
     Attachment,
     Body,
     PlateGeometry,

@@ -9,8 +9,8 @@ from platform_suspension.errors import InputError, SimulationError
 from platform_suspension.excitation import from_arrays
 from platform_suspension.simulation.plate import simulate_plate
 from platform_suspension.simulation.reference_plate import simulate_plate_reference
-from platform_suspension.suspensions import MRBoucWen, MRLuGre, Passive, Skyhook
-from platform_suspension.suspensions.plate import Attachment, PlateSuspension, default_plate_geometry
+from platform_suspension.models import MRBoucWen, MRLuGre, Passive, Skyhook
+from platform_suspension.models.plate import Attachment, PlateSuspension, default_plate_geometry
 
 FS = 400.0
 

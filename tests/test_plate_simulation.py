@@ -8,8 +8,8 @@ from platform_suspension.errors import InputError
 from platform_suspension.excitation import AxisMotion, from_arrays
 from platform_suspension.simulation import simulate
 from platform_suspension.simulation.plate import plate_substeps, simulate_plate, simulate_plate_batch
-from platform_suspension.suspensions import MRBoucWen, MRLuGre, Passive, Skyhook
-from platform_suspension.suspensions.plate import PlateSuspension, default_plate_geometry
+from platform_suspension.models import MRBoucWen, MRLuGre, Passive, Skyhook
+from platform_suspension.models.plate import PlateSuspension, default_plate_geometry
 
 FS = 400.0
 
@@ -168,7 +168,7 @@ def test_mr_dampers_dissipate_over_each_cycle():
 
 def test_batch_is_bit_identical_to_single_runs(record):
     plate = PlateSuspension(*mr_units())
-    designs = {"k_x": [3005.4, 3500.0], "current_x": [1.08, 0.5], "k_y": [3010.7, 4000.0], "current_y": [3.02, 1.0]}
+    designs = {"k_x": [3005.4, 3500.0], "command_x": [1.08, 0.5], "k_y": [3010.7, 4000.0], "command_y": [3.02, 1.0]}
     batch = simulate_plate_batch(plate, designs, record)
     for j in range(2):
         single = simulate_plate(plate.replace(**{k: v[j] for k, v in designs.items()}), record).metrics()

@@ -36,7 +36,7 @@ def test_plate_study_takes_the_two_unit_settings_and_the_plate_mass():
 def test_joint_problem_has_both_directions_intervals():
     plate = load_plate_study()
     problem = plate_problem(plate, "mr", excavator_cabin(duration_s=40.0))
-    assert problem.names == ("k_x", "current_x", "k_y", "current_y")
+    assert problem.names == ("k_x", "command_x", "k_y", "command_y")
     base = plate.base
     expected = [(v.lower, v.upper) for axis in "xy" for v in base.case("mr", axis).variables]
     assert list(zip(problem.lower, problem.upper)) == expected

@@ -8,7 +8,7 @@ import pytest
 from platform_suspension.errors import InputError, SimulationError
 from platform_suspension.excitation import from_arrays
 from platform_suspension.simulation import simulate, simulate_batch
-from platform_suspension.suspensions import CommandRangeWarning, MRBoucWen, MRLuGre, Passive, Skyhook
+from platform_suspension.models import CommandRangeWarning, MRBoucWen, MRLuGre, Passive, Skyhook
 
 FS = 400.0
 
@@ -25,8 +25,8 @@ TEMPLATES = {
     "passive": (Passive(4000.0, 1000.0), {"k": np.linspace(3000, 6000, 5), "c": np.linspace(300, 2500, 5)}, 220.0, "x"),
     "skyhook": (Skyhook(4000.0, 1000.0), {"k": np.linspace(3000, 6000, 5), "c_sky": np.linspace(0, 5000, 5)}, 220.0, "x"),
     "bouc-wen": (MRBoucWen(4000.0, 1.0, command_lag=0.002), {"k": np.linspace(3000, 6000, 5),
-                                                             "current": np.linspace(0, 2.25, 5)}, 220.0, "x"),
-    "lugre": (MRLuGre(4000.0, 1.0, delay=0.004), {"current": np.linspace(0, 4, 5)}, 170.0, "y"),
+                                                             "command": np.linspace(0, 2.25, 5)}, 220.0, "x"),
+    "lugre": (MRLuGre(4000.0, 1.0, delay=0.004), {"command": np.linspace(0, 4, 5)}, 170.0, "y"),
 }
 
 
@@ -112,11 +112,11 @@ def test_bad_inputs_raise_one_line_input_errors(record):
         (lambda: simulate(Passive(4000.0, 1000.0), 220.0, base, substeps=0), "substeps"),
         (lambda: simulate("passive", 220.0, base), "suspension must be"),
         (lambda: simulate_batch(Passive(4000.0, 1000.0), {"k": [1, 2], "c": [1]}, 220.0, base), "values"),
-        (lambda: simulate_batch(Passive(4000.0, 1000.0), {"current": [1.0]}, 220.0, base), "no design variable"),
+        (lambda: simulate_batch(Passive(4000.0, 1000.0), {"command": [1.0]}, 220.0, base), "no design variable"),
         (lambda: simulate_batch(Passive(4000.0, 1000.0), {}, 220.0, base), "designs must map"),
         (lambda: simulate_batch(Passive(4000.0, 1000.0), {"k": [4000.0, -1.0]}, 220.0, base), "candidate 1"),
         (lambda: simulate_batch(Passive(4000.0, 1000.0), {"c": [np.nan]}, 220.0, base), "not finite"),
-        (lambda: simulate_batch(MRBoucWen(4000.0, 1.0), {"current": [1.0, -0.5]}, 220.0, base), "candidate 1"),
+        (lambda: simulate_batch(MRBoucWen(4000.0, 1.0), {"command": [1.0, -0.5]}, 220.0, base), "candidate 1"),
         (lambda: simulate_batch(Passive(4000.0, 1000.0), {"k": [4000.0]}, 220.0, base, 20.0), "record is 12 s long"),
     ]
     for call, fragment in cases:
@@ -128,10 +128,10 @@ def test_bad_inputs_raise_one_line_input_errors(record):
 def test_commands_above_the_identified_range_warn_with_the_excess(record):
     base = record.axis("x")
     with pytest.warns(CommandRangeWarning, match=r"2 of 3 candidates .* by up to 0\.75 V \(33\.3 %\)"):
-        simulate_batch(MRBoucWen(4000.0, 1.0), {"current": [1.0, 2.5, 3.0]}, 220.0, base, 2.0)
+        simulate_batch(MRBoucWen(4000.0, 1.0), {"command": [1.0, 2.5, 3.0]}, 220.0, base, 2.0)
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        simulate_batch(MRBoucWen(4000.0, 1.0), {"current": [0.0, 2.25]}, 220.0, base, 2.0)
+        simulate_batch(MRBoucWen(4000.0, 1.0), {"command": [0.0, 2.25]}, 220.0, base, 2.0)
 
 
 def test_divergence_is_a_simulation_error_naming_the_design(record):

@@ -8,7 +8,7 @@ import pytest
 from platform_suspension.cli import main
 from platform_suspension.excitation import excavator_cabin, export_csv, from_arrays
 from platform_suspension.simulation import simulate
-from platform_suspension.suspensions import MRBoucWen, MRLuGre, Passive
+from platform_suspension.models import MRBoucWen, MRLuGre, Passive
 
 
 def run(argv, capsys):
@@ -51,13 +51,13 @@ def test_mr_is_bouc_wen_in_x_and_lugre_in_y_with_the_studys_masses(record_file, 
     for direction, cls, mass in (("x", MRBoucWen, 220.0), ("y", MRLuGre, 170.0)):
         out_json = tmp_path / f"mr_{direction}.json"
         code, out, err = run(["simulate", "--suspension", "mr", "--direction", direction, "--param", "k=3005.4",
-                              "--param", "current=1.0", "--excitation", str(record_file), "--duration", "4",
+                              "--param", "command=1.0", "--excitation", str(record_file), "--duration", "4",
                               "--json", str(out_json)], capsys)
         assert code == 0, err
         data = json.loads(out_json.read_text())
         assert data["suspension"] == cls.__name__ and data["mass_kg"] == mass
         assert cls.__name__ in out
-    code, out, err = run(["simulate", "--suspension", "mr", "--param", "k=3005.4", "--param", "current=1.0",
+    code, out, err = run(["simulate", "--suspension", "mr", "--param", "k=3005.4", "--param", "command=1.0",
                           "--param", "force_scale=0.05", "--parameter-set", "spencer_1997_sd1000", "--mass", "200",
                           "--excitation", str(record_file), "--duration", "4"], capsys)
     assert code == 0, err
@@ -73,19 +73,19 @@ def test_default_excitation_is_the_embedded_record(capsys):
 
 @pytest.mark.parametrize("argv, fragment", [
     (["--suspension", "passive", "--param", "k=4000"], "needs --param c=..."),
-    (["--suspension", "passive", "--param", "k=4000", "--param", "c=1", "--param", "current=1"],
-     "--param current does not apply"),
+    (["--suspension", "passive", "--param", "k=4000", "--param", "c=1", "--param", "command=1"],
+     "--param command does not apply"),
     (["--suspension", "passive", "--param", "k=4000", "--param", "c=abc"], "is not a number"),
     (["--suspension", "passive", "--param", "k4000", "--param", "c=1"], "is not NAME=VALUE"),
     (["--suspension", "passive", "--param", "k=4000", "--param", "k=5000", "--param", "c=1"], "given twice"),
     (["--suspension", "passive", "--param", "k=-4000", "--param", "c=1"], "stiffness k must be > 0"),
     (["--suspension", "skyhook", "--param", "k=4000", "--param", "c_sky=-1"], "c_sky must be >= 0"),
-    (["--suspension", "mr", "--param", "k=4000", "--param", "current=-1"], "must be >= 0"),
+    (["--suspension", "mr", "--param", "k=4000", "--param", "command=-1"], "must be >= 0"),
     (["--suspension", "passive", "--param", "k=4000", "--param", "c=1", "--mass", "0"], "mass must be > 0"),
     (["--suspension", "passive", "--param", "k=4000", "--param", "c=1", "--duration", "500"], "record is 162 s long"),
     (["--suspension", "passive", "--param", "k=4000", "--param", "c=1", "--parameter-set", "x"],
      "--parameter-set applies to --suspension mr only"),
-    (["--suspension", "mr", "--param", "k=4000", "--param", "current=1", "--parameter-set", "nope"],
+    (["--suspension", "mr", "--param", "k=4000", "--param", "command=1", "--parameter-set", "nope"],
      "unknown parameter set 'nope'"),
     (["--suspension", "passive", "--param", "k=4000", "--param", "c=1", "--excitation", "/no/such/file.csv"],
      "does not exist"),

@@ -10,7 +10,7 @@ import pytest
 
 from platform_suspension.excitation import from_arrays
 from platform_suspension.simulation import default_substeps, simulate
-from platform_suspension.suspensions import MRBoucWen, MRLuGre, Passive, Skyhook
+from platform_suspension.models import MRBoucWen, MRLuGre, Passive, Skyhook
 
 FS = 400.0
 

@@ -6,7 +6,7 @@ import pytest
 from platform_suspension.excitation import from_arrays
 from platform_suspension.simulation import simulate, stroke_response
 from platform_suspension.simulation import forces
-from platform_suspension.suspensions import MRBoucWen, MRLuGre, Skyhook, load_parameter_set
+from platform_suspension.models import MRBoucWen, MRLuGre, Skyhook, load_parameter_set
 
 SPENCER = load_parameter_set("spencer_1997_sd1000")
 LUGRE = load_parameter_set("lord_rd1097_lugre_assumed")
@@ -104,7 +104,7 @@ def test_mr_dampers_absorb_energy_from_the_platform(damper, mass):
     assert work > 0
     # The on-off law: the command is the level where x' (x' - u') > 0 (at the sample), else 0.
     on = res.velocity * res.relative_velocity > 0
-    np.testing.assert_array_equal(res.command, np.where(on, damper.current, 0.0))
+    np.testing.assert_array_equal(res.command, np.where(on, damper.command, 0.0))
 
 
 # --------------------------------------------------------------------------- LuGre

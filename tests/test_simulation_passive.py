@@ -5,7 +5,7 @@ import pytest
 
 from platform_suspension.excitation import AxisMotion
 from platform_suspension.simulation import simulate
-from platform_suspension.suspensions import Passive
+from platform_suspension.models import Passive
 
 FS = 400.0
 MASS = 220.0

@@ -7,7 +7,7 @@ from platform_suspension.errors import InputError
 from platform_suspension.excitation import from_arrays
 from platform_suspension.simulation import simulate
 from platform_suspension.simulation.reference import simulate_reference
-from platform_suspension.suspensions import MRBoucWen, MRLuGre, Passive, Skyhook
+from platform_suspension.models import MRBoucWen, MRLuGre, Passive, Skyhook
 
 FS = 400.0
 

@@ -14,7 +14,7 @@ from platform_suspension.study.definition import study_file
 
 REQUIRED_CASE_KEYS = {"suspension", "direction", "parameters", "rms_relative_displacement_m",
                       "weighted_rms_acceleration_m_s2", "improvement_percent"}
-PARAMETERS = {"passive": {"k", "c"}, "skyhook": {"k", "c_sky"}, "mr": {"k", "current"}}
+PARAMETERS = {"passive": {"k", "c"}, "skyhook": {"k", "c_sky"}, "mr": {"k", "command"}}
 
 
 def run(argv, capsys):

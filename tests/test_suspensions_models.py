@@ -6,7 +6,7 @@ import warnings
 import pytest
 
 from platform_suspension.errors import InputError
-from platform_suspension.suspensions import (
+from platform_suspension.models import (
     DATA_DIR,
     DEFAULT_BOUC_WEN_SET,
     DEFAULT_LUGRE_SET,
@@ -26,12 +26,12 @@ def test_design_variables_and_replace():
     p = Passive(4119.7, 1108.8)
     assert p.design_variables == ("k", "c")
     assert Skyhook(4000.0, 100.0).design_variables == ("k", "c_sky")
-    assert MRBoucWen(4000.0, 1.0).design_variables == ("k", "current")
-    assert MRLuGre(4000.0, 1.0).design_variables == ("k", "current")
+    assert MRBoucWen(4000.0, 1.0).design_variables == ("k", "command")
+    assert MRLuGre(4000.0, 1.0).design_variables == ("k", "command")
     q = p.replace(c=500.0)
     assert (q.k, q.c) == (4119.7, 500.0) and p.c == 1108.8
     with pytest.raises(InputError, match="no field"):
-        p.replace(current=1.0)
+        p.replace(command=1.0)
     with pytest.raises(InputError, match="stiffness"):
         p.replace(k=0.0)
     assert p.design() == {"k": 4119.7, "c": 1108.8}
@@ -53,7 +53,7 @@ def test_four_springs_and_the_papers_natural_frequency():
     (lambda: Passive(float("nan"), 1.0), "finite"),
     (lambda: Passive("stiff", 1.0), "number"),
     (lambda: Skyhook(4000.0, -5.0), "c_sky must be >= 0"),
-    (lambda: MRBoucWen(4000.0, -0.1), "command .* must be >= 0"),
+    (lambda: MRBoucWen(4000.0, -0.1), "command must be >= 0"),
     (lambda: MRBoucWen(-4000.0, 1.0), "stiffness"),
     (lambda: MRBoucWen(4000.0, 1.0, command_lag=-0.01), "command_lag must be >= 0"),
     (lambda: MRBoucWen(4000.0, 1.0, delay=-0.01), "delay must be >= 0"),

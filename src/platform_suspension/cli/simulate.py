@@ -17,7 +17,7 @@ DEFAULT_MASS = {"x": 220.0, "y": 170.0}
 DEFAULT_DURATION_S = 20.0
 
 # Required and optional --param names per suspension type.
-_REQUIRED = {"passive": ("k", "c"), "skyhook": ("k", "c_sky"), "mr": ("k", "current")}
+_REQUIRED = {"passive": ("k", "c"), "skyhook": ("k", "c_sky"), "mr": ("k", "command")}
 _OPTIONAL = {"passive": (), "skyhook": (), "mr": ("force_scale", "command_lag", "delay")}
 _UNITS = {"k": "N/m", "c": "N s/m", "c_sky": "N s/m", "force_scale": "-", "command_lag": "s", "delay": "s"}
 
@@ -53,7 +53,7 @@ def _parse_params(kind: str, items: tuple[str, ...]) -> dict[str, float]:
 
 
 def _build(kind: str, direction: str, params: dict[str, float], parameter_set: str | None):
-    from ..suspensions import MRBoucWen, MRLuGre, Passive, Skyhook
+    from ..models import MRBoucWen, MRLuGre, Passive, Skyhook
 
     if parameter_set is not None and kind != "mr":
         raise InputError("--parameter-set applies to --suspension mr only; drop it or choose mr")
@@ -66,7 +66,7 @@ def _build(kind: str, direction: str, params: dict[str, float], parameter_set: s
     kwargs = {key: params[key] for key in _OPTIONAL["mr"] if key in params}
     if parameter_set is not None:
         kwargs["parameter_set"] = parameter_set
-    return cls(params["k"], params["current"], **kwargs)
+    return cls(params["k"], params["command"], **kwargs)
 
 
 @click.command(name="simulate")
@@ -75,7 +75,7 @@ def _build(kind: str, direction: str, params: dict[str, float], parameter_set: s
 @click.option("--direction", type=click.Choice(["x", "y"]), default="x", show_default=True,
               help="Platform unit and record axis.")
 @click.option("--param", "params", multiple=True, metavar="NAME=VALUE",
-              help="Design parameter (repeat): passive k, c; skyhook k, c_sky; mr k, current "
+              help="Design parameter (repeat): passive k, c; skyhook k, c_sky; mr k, command "
                    "[and optionally force_scale, command_lag, delay]. SI units; k is ONE of the four springs.")
 @click.option("--mass", type=float, default=None, metavar="KG",
               help="Platform mass [kg]; default 220 in x, 170 in y (the study).")
@@ -103,7 +103,7 @@ def simulate(kind, direction, params, mass, parameter_set, excitation, duration,
 
     from .. import excitation as exc
     from ..simulation import simulate as run
-    from ..suspensions import CommandRangeWarning
+    from ..models import CommandRangeWarning
 
     values = _parse_params(kind, params)
     if mass is None:

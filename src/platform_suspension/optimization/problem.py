@@ -27,7 +27,7 @@ class DesignVariable:
     Attributes
     ----------
     name : str
-        Parameter name of the suspension model (``"k"``, ``"c"``, ``"c_sky"``, ``"current"``).
+        Parameter name of the suspension model (``"k"``, ``"c"``, ``"c_sky"``, ``"command"``).
     lower, upper : float
         Search interval, ``lower < upper``, in the variable's unit.
     unit : str

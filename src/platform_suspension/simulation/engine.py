@@ -17,8 +17,8 @@ from typing import Mapping
 import numpy as np
 
 from ..errors import InputError, SimulationError
-from ..suspensions import SPRINGS_PER_UNIT, MRBoucWen, MRLuGre, Passive, Skyhook
-from ..suspensions.models import CommandRangeWarning
+from ..models import SPRINGS_PER_UNIT, MRBoucWen, MRLuGre, Passive, Skyhook
+from ..models.suspensions import CommandRangeWarning
 from . import kernels
 from .forces import DAMPER_VECTOR_SIZE, bouc_wen_vector, lugre_vector
 from .results import BatchMetrics, SimulationResult, StrokeResponse
@@ -45,7 +45,7 @@ MAX_STEP_RATE_PRODUCT = 0.5
 #: weighted RMS needs in full) stay below about 16 MB.
 _BLOCK_BYTES = 16e6
 
-_LEVEL_NAME = {kernels.PASSIVE: "c", kernels.SKYHOOK: "c_sky", kernels.BOUC_WEN: "current", kernels.LUGRE: "current"}
+_LEVEL_NAME = {kernels.PASSIVE: "c", kernels.SKYHOOK: "c_sky", kernels.BOUC_WEN: "command", kernels.LUGRE: "command"}
 
 
 def _model_code(suspension) -> int:
@@ -59,7 +59,7 @@ def _model_code(suspension) -> int:
         return kernels.LUGRE
     raise InputError(
         f"suspension must be a Passive, Skyhook, MRBoucWen or MRLuGre model, got {type(suspension).__name__}; "
-        f"build one from platform_suspension.suspensions"
+        f"build one from platform_suspension.models"
     )
 
 
@@ -91,7 +91,7 @@ def default_substeps(suspension, mass: float, fs: float) -> int:
     """Integration sub-steps per sample interval used when none are given.
 
     The number depends on the model type, its parameter set and force-size factor, the mass
-    and the sampling rate, but not on the design variables (k, c, c_sky, current), so that
+    and the sampling rate, but not on the design variables (k, c, c_sky, command), so that
     every candidate of a batch and a single run of it are integrated identically.
 
     Parameters
@@ -426,13 +426,13 @@ def stroke_response(damper, displacement, velocity, fs, *, command=None, substep
     Parameters
     ----------
     damper : MRBoucWen or MRLuGre
-        The damper (parameter set, force-size factor); its `current` is the default command.
+        The damper (parameter set, force-size factor); its `command` is the default command.
     displacement, velocity : array_like
         Imposed relative displacement [m] and its derivative [m/s] at the samples.
     fs : float
         Sampling rate [1/s].
     command : float, optional
-        Constant command [V or A]; default ``damper.current``.
+        Constant command [V or A]; default ``damper.command``.
     substeps : int, optional
         Sub-steps per sample interval; default enough for an integration rate of 20 kHz.
 
@@ -457,7 +457,7 @@ def stroke_response(damper, displacement, velocity, fs, *, command=None, substep
     fs = float(fs)
     if not math.isfinite(fs) or fs <= 0:
         raise InputError(f"sampling rate must be > 0, got {fs!r}")
-    cmd = float(damper.current if command is None else command)
+    cmd = float(damper.command if command is None else command)
     if not math.isfinite(cmd) or cmd < 0:
         raise InputError(f"command must be >= 0, got {cmd!r}")
     if substeps is None:

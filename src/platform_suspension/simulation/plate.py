@@ -1,6 +1,6 @@
 """Simulation of the 3-DOF plate platform: compiled kernels, one run, a batch of candidates.
 
-The plate (:mod:`~platform_suspension.suspensions.plate`) is a planar rigid body with the
+The plate (:mod:`~platform_suspension.models.plate`) is a planar rigid body with the
 generalised coordinates ``q = (x_c, y_c, theta)``: centre-of-mass displacement in the cabin's
 x and y directions [m] and yaw [rad]. In these coordinates the mass matrix is exactly
 ``diag(m, m, J_c)``, so the equations of motion (Newton-Euler) are
@@ -63,8 +63,8 @@ import numpy as np
 from numba import njit, prange
 
 from ..errors import InputError, SimulationError
-from ..suspensions.models import SPRINGS_PER_UNIT, CommandRangeWarning
-from ..suspensions.plate import UNIT_AXES, PlateSuspension, unit_jacobian, unit_shares
+from ..models.suspensions import SPRINGS_PER_UNIT, CommandRangeWarning
+from ..models.plate import UNIT_AXES, PlateSuspension, unit_jacobian, unit_shares
 from . import kernels
 from .engine import _damper_vector, _diverged_message, _model_code, default_substeps
 from .forces import bouc_wen_force_prepared, lugre_force_prepared, passive_force

@@ -38,7 +38,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from ..errors import InputError, SimulationError
-from ..suspensions import MRBoucWen, MRLuGre, Passive, Skyhook
+from ..models import MRBoucWen, MRLuGre, Passive, Skyhook
 from .results import SimulationResult
 
 #: Absolute tolerances per state [m, m/s, m (y), m (z), command unit].
@@ -105,7 +105,7 @@ class _Model:
             if suspension.delay > 0:
                 raise InputError("the SciPy reference does not model a pure command delay; use delay=0")
             self.lag = suspension.lag
-            self.level = float(suspension.current)
+            self.level = float(suspension.command)
             if self.lag > 0:
                 self.names += ["lag"]
 

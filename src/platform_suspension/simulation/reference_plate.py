@@ -29,7 +29,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from ..errors import InputError, SimulationError
-from ..suspensions.plate import PlateSuspension
+from ..models.plate import PlateSuspension
 from . import forces
 from .kernels import BOUC_WEN, PASSIVE, SKYHOOK
 from .plate import PlateResult, _base_motion, _design_row, _equilibrium, _layout

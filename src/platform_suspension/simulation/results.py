@@ -98,8 +98,8 @@ class SimulationResult:
         (all dampers of the unit; Bouc-Wen: including the accumulator force k1 (r - x0)).
     command : numpy.ndarray
         Command applied to the damper after delay and lag [V or A per set]; the skyhook's
-        on (1) / off (0) state for :class:`~platform_suspension.suspensions.Skyhook`; 0 for
-        :class:`~platform_suspension.suspensions.Passive`.
+        on (1) / off (0) state for :class:`~platform_suspension.models.Skyhook`; 0 for
+        :class:`~platform_suspension.models.Passive`.
     base_displacement : numpy.ndarray
         Base (cabin floor) displacement u [m].
     fs : float

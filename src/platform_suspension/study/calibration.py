@@ -377,7 +377,7 @@ def _passive_metrics_at(parameters, axis, mass, k, c, study, seed, duration_s, f
     """Time-domain f_acc, f_disp of a passive design on the record of `parameters`."""
     from ..excitation import excavator_cabin
     from ..simulation import simulate_batch
-    from ..suspensions import Passive
+    from ..models import Passive
 
     if record is None:
         record = excavator_cabin(seed, duration_s=duration_s, fs=fs, parameters=parameters)
@@ -459,7 +459,7 @@ class DamperCalibration:
     target_percent : float
         The paper's improvement [%].
     optimum : Mapping[str, float]
-        The MR optimum (k, current) at that factor.
+        The MR optimum (k, command) at that factor.
     record : Mapping
         The ``[calibration]`` table written with the set.
     """
@@ -620,7 +620,7 @@ def calibrate_damper(direction: str, *, study: StudyDefinition | None = None, re
         "passive_weighted_rms_acceleration_m_s2": passive.weighted_rms_acceleration,
         "mr_weighted_rms_acceleration_m_s2": mr.weighted_rms_acceleration,
         "mr_optimum_k": optimum["k"],
-        "mr_optimum_current": optimum["current"],
+        "mr_optimum_command": optimum["command"],
         "rule": "smallest force scale whose optimised MR suspension reaches the target (geometric scan, "
                 "then Illinois regula falsi on log force scale)",
         "scan_start": first,
@@ -633,8 +633,8 @@ def calibrate_damper(direction: str, *, study: StudyDefinition | None = None, re
                      f"polish {study.algorithm.polish}",
         "intervals_k": [v.lower for v in study.case("mr", direction).variables if v.name == "k"]
                        + [v.upper for v in study.case("mr", direction).variables if v.name == "k"],
-        "intervals_current": [v.lower for v in study.case("mr", direction).variables if v.name == "current"]
-                             + [v.upper for v in study.case("mr", direction).variables if v.name == "current"],
+        "intervals_command": [v.lower for v in study.case("mr", direction).variables if v.name == "command"]
+                             + [v.upper for v in study.case("mr", direction).variables if v.name == "command"],
         "integration_time_s": study.integration_time_s,
         "weight": study.weight,
         "excitation_name": excitation_summary(record)["name"],
@@ -678,7 +678,7 @@ def damper_set_text(calibration: DamperCalibration) -> str:
 def write_damper_set(calibration: DamperCalibration, path=None) -> str:
     """Write the calibrated set into ``suspensions/data`` (atomically); return the path."""
     from .._io import write_text_atomic
-    from ..suspensions import DATA_DIR
+    from ..models import DATA_DIR
 
     target = DATA_DIR / f"{calibration.set_name}.toml" if path is None else path
     write_text_atomic(target, damper_set_text(calibration))

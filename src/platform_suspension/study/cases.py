@@ -28,7 +28,7 @@ def suspension_template(case: CaseDefinition, *, parameter_set=None, force_scale
     -------
     Passive, Skyhook, MRBoucWen or MRLuGre
     """
-    from ..suspensions import SUSPENSION_TYPES
+    from ..models import SUSPENSION_TYPES
 
     cls = SUSPENSION_TYPES[case.model]
     values = {v.name: v.midpoint for v in case.variables}
@@ -46,7 +46,7 @@ def suspension_template(case: CaseDefinition, *, parameter_set=None, force_scale
 def case_variables(case: CaseDefinition, template) -> tuple[DesignVariable, ...]:
     """The case's design variables, the MR command carrying its parameter set's unit."""
     unit = getattr(template, "command_unit", None)
-    return tuple(replace(v, unit=unit) if v.name == "current" and unit else v for v in case.variables)
+    return tuple(replace(v, unit=unit) if v.name == "command" and unit else v for v in case.variables)
 
 
 def case_problem(study: StudyDefinition, case: CaseDefinition, record, *, parameter_set=None,

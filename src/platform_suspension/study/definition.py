@@ -22,13 +22,13 @@ from ..optimization import DesignVariable, DifferentialEvolution, Termination, v
 SUSPENSIONS = ("passive", "skyhook", "mr")
 #: Directions of the two-unit platform.
 DIRECTIONS = ("x", "y")
-#: Models a study case may name (keys of ``platform_suspension.suspensions.SUSPENSION_TYPES``)
+#: Models a study case may name (keys of ``platform_suspension.models.SUSPENSION_TYPES``)
 #: and their design variables, in order.
 MODEL_VARIABLES = {
     "passive": ("k", "c"),
     "skyhook": ("k", "c_sky"),
-    "mr-bouc-wen": ("k", "current"),
-    "mr-lugre": ("k", "current"),
+    "mr-bouc-wen": ("k", "command"),
+    "mr-lugre": ("k", "command"),
 }
 
 #: Folder of the packaged study definitions.

@@ -1,7 +1,7 @@
 """The 3-DOF plate variant of the study (SPEC 7): joint optimisation, Table 1 and the comparison.
 
 The variant is a rigid plate carrying seat and operator, moving in x, y and yaw on ball
-bearings (:mod:`~platform_suspension.suspensions.plate`), with the study's three suspension
+bearings (:mod:`~platform_suspension.models.plate`), with the study's three suspension
 types. Its x and y units are coupled through the yaw whenever the operator's centre of mass
 is off the plate centre, so each suspension type is optimised once over the design vector
 ``(k_x, c_x, k_y, c_y)`` (``c``: damping c, skyhook coefficient c_sky or MR command) with
@@ -39,7 +39,7 @@ import numpy as np
 
 from ..errors import InputError
 from ..optimization import DesignVariable, DifferentialEvolution, OptimizationResult, Problem, Termination, minimize
-from ..suspensions.plate import (
+from ..models.plate import (
     DEFAULT_PLATE_GEOMETRY_FILE,
     UNIT_AXES,
     PlateGeometry,
@@ -539,7 +539,7 @@ class PlateStudyResult(StudyResult):
         Excitation, seat displacement and acceleration in x and y (passive vs skyhook vs MR),
         the plate's yaw, the unit layout, the skyhook force surface and the convergence.
         """
-        from ..plots import (
+        from ..report.figures import (
             plot_convergence,
             plot_excitation,
             plot_skyhook_force_surface,
@@ -571,7 +571,7 @@ class PlateStudyResult(StudyResult):
 def _plot_rotation(runs: Mapping, window):
     from matplotlib.figure import Figure
 
-    from ..plots import COLOURS
+    from ..report.figures import COLOURS
 
     fig = Figure(figsize=(9.0, 3.5), layout="constrained")
     ax = fig.subplots()

@@ -33,7 +33,7 @@ class CaseResult:
     model : str
         Model that realised it (``"passive"``, ``"skyhook"``, ``"mr-bouc-wen"``, ``"mr-lugre"``).
     parameters : Mapping[str, float]
-        Optimum design (``k`` [N/m] and ``c`` / ``c_sky`` [N s/m] or ``current`` [V or A]).
+        Optimum design (``k`` [N/m] and ``c`` / ``c_sky`` [N s/m] or ``command`` [V or A]).
     units : Mapping[str, str]
         Unit of each parameter.
     rms_relative_displacement_m : float

@@ -43,7 +43,7 @@ from typing import Iterable, Sequence
 import numpy as np
 
 from ..errors import InputError
-from .models import SPRINGS_PER_UNIT, MRBoucWen, MRLuGre, Passive, Skyhook
+from .suspensions import SPRINGS_PER_UNIT, MRBoucWen, MRLuGre, Passive, Skyhook
 
 #: The default geometry file, shipped with the package.
 DEFAULT_PLATE_GEOMETRY_FILE = Path(__file__).with_name("data") / "plate_3dof_default.toml"
@@ -488,7 +488,7 @@ class PlateSuspension:
             if not isinstance(unit, _UNIT_MODELS):
                 raise InputError(
                     f"plate suspension {axis}: must be a Passive, Skyhook, MRBoucWen or MRLuGre model, "
-                    f"got {type(unit).__name__}; build one from platform_suspension.suspensions"
+                    f"got {type(unit).__name__}; build one from platform_suspension.models"
                 )
         if self.geometry is None:
             object.__setattr__(self, "geometry", default_plate_geometry())

@@ -13,7 +13,7 @@ import io
 import os
 from pathlib import Path
 
-from ._io import write_json_atomic, write_text_atomic
+from .._io import write_json_atomic, write_text_atomic
 
 #: The reference of the relative displacement, stated with every table.
 DISPLACEMENT_NOTE = ("Relative displacement is measured about the static equilibrium "
@@ -21,9 +21,9 @@ DISPLACEMENT_NOTE = ("Relative displacement is measured about the static equilib
 IMPROVEMENT_NOTE = "Improvement over passive = 100 (1 - a_w / a_w,passive), same direction."
 
 CSV_COLUMNS = ("variant", "suspension", "direction", "model", "k_N_per_m", "c_N_s_per_m", "c_sky_N_s_per_m",
-               "current", "current_unit", "rms_relative_displacement_m", "weighted_rms_acceleration_m_s2",
+               "command", "command_unit", "rms_relative_displacement_m", "weighted_rms_acceleration_m_s2",
                "improvement_percent", "objective", "evaluations", "parameter_set", "force_scale",
-               "paper_k", "paper_c_or_current", "paper_rms_relative_displacement_m",
+               "paper_k", "paper_c_or_command", "paper_rms_relative_displacement_m",
                "paper_weighted_rms_acceleration_m_s2", "paper_improvement_percent")
 
 
@@ -70,18 +70,18 @@ def print_report(result, console=None) -> None:
             if name is not None and name in bound:
                 text += " [yellow]*[/yellow]"
             if key in paper:
-                paper_fmt = "{:.3f} A" if key == "current" else fmt  # the paper gives currents in A
+                paper_fmt = "{:.3f} A" if key == "command" else fmt  # the paper gives currents in A
                 deviation = ""
                 if key in ("rms_relative_displacement_m", "weighted_rms_acceleration_m_s2", "k") or (
-                        key == level_name and key != "current"):
+                        key == level_name and key != "command"):
                     deviation = f", {100 * (value / paper[key] - 1):+.1f} %"
                 elif key == "improvement_percent":
                     deviation = f", {value - paper[key]:+.1f} pt"
                 text += f"\n[dim]({paper_fmt.format(paper[key])}{deviation})[/dim]"
             return text
 
-        level_unit = {"c": "", "c_sky": "", "current": f" {case.units.get('current', '')}"}.get(level_name, "")
-        level_fmt = "{:.3f}" + level_unit if level_name == "current" else "{:.1f}"
+        level_unit = {"c": "", "c_sky": "", "command": f" {case.units.get('command', '')}"}.get(level_name, "")
+        level_fmt = "{:.3f}" + level_unit if level_name == "command" else "{:.1f}"
         improvement = "-" if case.suspension == "passive" else cell(case.improvement_percent, "{:.1f}",
                                                                     "improvement_percent")
         table.add_row(
@@ -126,14 +126,14 @@ def table_csv(result) -> str:
             "model": case.model, "k_N_per_m": repr(p["k"]) if "k" in p else "",
             "c_N_s_per_m": repr(p["c"]) if "c" in p else "",
             "c_sky_N_s_per_m": repr(p["c_sky"]) if "c_sky" in p else "",
-            "current": repr(p["current"]) if "current" in p else "",
-            "current_unit": case.units.get("current", "") if "current" in p else "",
+            "command": repr(p["command"]) if "command" in p else "",
+            "command_unit": case.units.get("command", "") if "command" in p else "",
             "rms_relative_displacement_m": repr(case.rms_relative_displacement_m),
             "weighted_rms_acceleration_m_s2": repr(case.weighted_rms_acceleration_m_s2),
             "improvement_percent": repr(case.improvement_percent),
             "objective": repr(float(case.optimization.fun)), "evaluations": case.optimization.nfev,
             "parameter_set": case.parameter_set or "", "force_scale": "" if case.force_scale is None else repr(case.force_scale),
-            "paper_k": paper.get("k", ""), "paper_c_or_current": paper.get("c", paper.get("current", "")),
+            "paper_k": paper.get("k", ""), "paper_c_or_command": paper.get("c", paper.get("command", "")),
             "paper_rms_relative_displacement_m": paper.get("rms_relative_displacement_m", ""),
             "paper_weighted_rms_acceleration_m_s2": paper.get("weighted_rms_acceleration_m_s2", ""),
             "paper_improvement_percent": paper.get("improvement_percent", ""),
@@ -157,7 +157,7 @@ def write_outputs(result, out_dir, *, figures: bool = True) -> list[Path]:
     out_dir : path
         Output folder; created if missing.
     figures : bool, default True
-        Also write the figures (:func:`platform_suspension.plots.study_figures`).
+        Also write the figures (:func:`platform_suspension.report.figures.study_figures`).
 
     Returns
     -------
@@ -184,7 +184,7 @@ def write_outputs(result, out_dir, *, figures: bool = True) -> list[Path]:
         if variant_figures is not None:
             written.extend(variant_figures(figure_dir))
         else:
-            from .plots import study_figures
+            from .figures import study_figures
 
             written.extend(study_figures(result, figure_dir))
     return written

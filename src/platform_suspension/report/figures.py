@@ -13,7 +13,7 @@ from typing import Mapping, Sequence
 import numpy as np
 from matplotlib.figure import Figure
 
-from ._io import atomic_path
+from .._io import atomic_path
 
 #: Line colours per suspension, the same in every figure.
 COLOURS = {"passive": "tab:blue", "skyhook": "tab:green", "mr": "tab:red", "base": "0.45"}
@@ -216,8 +216,8 @@ def study_figures(result, out_dir, *, window_s: float = 10.0) -> list[Path]:
     list of pathlib.Path
         Files written.
     """
-    from .simulation import simulate
-    from .study.cases import suspension_template
+    from ..simulation import simulate
+    from ..study.cases import suspension_template
 
     out = Path(os.fspath(out_dir))
     study, record = result.study, result.record

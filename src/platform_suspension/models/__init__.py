@@ -6,7 +6,7 @@ sets are TOML data files (:func:`load_parameter_set`, :func:`available_parameter
 """
 
 from .defaults import DEFAULT_BOUC_WEN_SET, DEFAULT_LUGRE_SET
-from .models import (
+from .suspensions import (
     SPRINGS_PER_UNIT,
     SUSPENSION_TYPES,
     CommandRangeWarning,

@@ -110,7 +110,7 @@ class _Replace:
 
     def label(self) -> str:
         """Short description of the design, e.g. ``"Passive(k=4119.7 N/m, c=1108.8 N s/m)"``."""
-        units = {"k": "N/m", "c": "N s/m", "c_sky": "N s/m", "current": getattr(self, "command_unit", "")}
+        units = {"k": "N/m", "c": "N s/m", "c_sky": "N s/m", "command": getattr(self, "command_unit", "")}
         parts = ", ".join(f"{name}={getattr(self, name):.6g} {units[name]}".rstrip() for name in self.design_variables)
         return f"{type(self).__name__}({parts})"
 
@@ -193,18 +193,18 @@ class _MR(_Replace):
             )
         object.__setattr__(self, "parameter_set", pset)
         unit = pset.command_unit
-        current = _non_negative(self.current, "command (current)", name, unit)
-        object.__setattr__(self, "current", current)
+        command = _non_negative(self.command, "command", name, unit)
+        object.__setattr__(self, "command", command)
         if self.force_scale is not None:
             object.__setattr__(self, "force_scale", _positive(self.force_scale, "force_scale", name, ""))
         if self.command_lag is not None:
             object.__setattr__(self, "command_lag", _non_negative(self.command_lag, "command_lag", name, "s"))
         object.__setattr__(self, "delay", _non_negative(self.delay, "delay", name, "s"))
         lo, hi = pset.command_range
-        if current > hi:
-            excess = current - hi
+        if command > hi:
+            excess = command - hi
             warnings.warn(
-                f"{name}: command {current:g} {unit} is {excess:g} {unit} ({100 * excess / hi:.1f} %) above the "
+                f"{name}: command {command:g} {unit} is {excess:g} {unit} ({100 * excess / hi:.1f} %) above the "
                 f"range {lo:g}-{hi:g} {unit} parameter set {pset.name!r} was identified over; the model extrapolates",
                 CommandRangeWarning,
                 stacklevel=4,
@@ -241,7 +241,7 @@ class MRBoucWen(_MR):
     ``z' = -gamma |w| z |z|^(n-1) - beta w |z|^n + A w``,  ``w = r' - y'``,
     ``alpha = alpha_a + alpha_b I``, ``c0 = c0a + c0b I``, ``c1 = c1a + c1b I``,
 
-    commanded by the discrete skyhook law: ``I = current`` when ``x' (x' - u') > 0``, else 0.
+    commanded by the discrete skyhook law: ``I = command`` when ``x' (x' - u') > 0``, else 0.
 
     The accumulator preload ``k1 x0`` is a constant force: a simulation starts at the static
     equilibrium ``r_eq = k1 x0 / (4k + k1)`` (z = 0, y = r_eq) and reports the relative
@@ -251,13 +251,13 @@ class MRBoucWen(_MR):
     ----------
     k : float
         Stiffness of one of the four springs [N/m] (total 4k).
-    current : float
+    command : float
         Command level of the on-off law [A or V per set]: the unit is the parameter set's
         (V for Spencer's SD-1000, A for sets identified in amperes), >= 0. A command above
         the set's identified range warns (:class:`CommandRangeWarning`).
     parameter_set : str, path or DamperParameterSet
         A Bouc-Wen parameter set (name, file path or loaded set); default
-        :data:`~platform_suspension.suspensions.defaults.DEFAULT_BOUC_WEN_SET`.
+        :data:`~platform_suspension.models.defaults.DEFAULT_BOUC_WEN_SET`.
     force_scale : float or None
         Force-size factor [-] multiplying every force coefficient (c0a, c0b, c1a, c1b, k0,
         k1, alpha_a, alpha_b) and keeping the hysteresis shape; None uses the set's own
@@ -277,13 +277,13 @@ class MRBoucWen(_MR):
     """
 
     k: float
-    current: float
+    command: float
     parameter_set: DamperParameterSet | str = DEFAULT_BOUC_WEN_SET
     force_scale: float | None = None
     command_lag: float | None = None
     delay: float = 0.0
 
-    design_variables = ("k", "current")
+    design_variables = ("k", "command")
     _model_name = "bouc-wen"
     _default_set = DEFAULT_BOUC_WEN_SET
 
@@ -309,18 +309,18 @@ class MRLuGre(_MR):
     ``F_C(I) = F0 + A_C [coth(I / B_C) - B_C / I]`` (modified Langevin function, F0 at I = 0),
     ``sigma_i = sigma_iA I + sigma_ib``, ``F_S = F_SA I + F_SB``, ``v_S = v_sA I + v_sB``,
 
-    commanded by the discrete skyhook law: ``I = current`` when ``y' (y' - v') > 0``, else 0.
+    commanded by the discrete skyhook law: ``I = command`` when ``y' (y' - v') > 0``, else 0.
 
     Parameters
     ----------
     k : float
         Stiffness of one of the four springs [N/m] (total 4k).
-    current : float
+    command : float
         Command level of the on-off law [A or V per set], >= 0; above the set's identified
         range it warns (:class:`CommandRangeWarning`).
     parameter_set : str, path or DamperParameterSet
         A LuGre parameter set; default
-        :data:`~platform_suspension.suspensions.defaults.DEFAULT_LUGRE_SET`.
+        :data:`~platform_suspension.models.defaults.DEFAULT_LUGRE_SET`.
     force_scale : float or None
         Force-size factor [-] multiplying every force coefficient (sigma0*, sigma1*,
         sigma2*, F0, A_C, F_SA, F_SB), keeping the hysteresis shape; None uses the set's own.
@@ -340,14 +340,14 @@ class MRLuGre(_MR):
     """
 
     k: float
-    current: float
+    command: float
     parameter_set: DamperParameterSet | str = DEFAULT_LUGRE_SET
     force_scale: float | None = None
     command_lag: float | None = None
     delay: float = 0.0
     n_dampers: int = 2
 
-    design_variables = ("k", "current")
+    design_variables = ("k", "command")
     _model_name = "lugre"
     _default_set = DEFAULT_LUGRE_SET
 

@@ -5,12 +5,12 @@ calibration can repoint a default without touching any model code: set a constan
 of a set file in ``suspensions/data`` (without ``.toml``) or to a path.
 """
 
-#: Default parameter set of :class:`~platform_suspension.suspensions.MRBoucWen`: Spencer et
+#: Default parameter set of :class:`~platform_suspension.models.MRBoucWen`: Spencer et
 #: al.'s SD-1000 set (``spencer_1997_sd1000``, still available by name) with the force-size
 #: factor calibrated to the study (``platform-suspension calibrate dampers``).
 DEFAULT_BOUC_WEN_SET = "spencer_1997_sd1000_calibrated"
 
-#: Default parameter set of :class:`~platform_suspension.suspensions.MRLuGre`: the assumed
+#: Default parameter set of :class:`~platform_suspension.models.MRLuGre`: the assumed
 #: RD-1097-01 set (``lord_rd1097_lugre_assumed``, still available by name) with the
 #: force-size factor calibrated to the study.
 DEFAULT_LUGRE_SET = "lord_rd1097_lugre_calibrated"
