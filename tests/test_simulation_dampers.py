@@ -5,7 +5,7 @@ import pytest
 
 from platform_suspension.excitation import from_arrays
 from platform_suspension.simulation import simulate, stroke_response
-from platform_suspension.simulation import forces
+from platform_suspension.models import lugre as forces
 from platform_suspension.models import MRBoucWen, MRLuGre, Skyhook, load_parameter_set
 
 SPENCER = load_parameter_set("spencer_1997_sd1000")

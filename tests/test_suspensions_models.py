@@ -102,7 +102,7 @@ def test_shipped_sets_and_their_values():
 
 
 def test_assumed_lugre_set_has_the_stated_properties():
-    from platform_suspension.simulation import forces
+    from platform_suspension.models import lugre as forces
 
     g = load_parameter_set("lord_rd1097_lugre_assumed")
     p = g.parameters

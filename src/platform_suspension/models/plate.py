@@ -43,7 +43,7 @@ from typing import Iterable, Sequence
 import numpy as np
 
 from ..errors import InputError
-from .suspensions import SPRINGS_PER_UNIT, MRBoucWen, MRLuGre, Passive, Skyhook
+from .suspensions import SPRINGS_PER_UNIT, DamperSuspension, MRBoucWen, MRLuGre, Passive, Skyhook
 
 #: The default geometry file, shipped with the package.
 DEFAULT_PLATE_GEOMETRY_FILE = Path(__file__).with_name("data") / "plate_3dof_default.toml"
@@ -450,7 +450,7 @@ def plate_modes(geometry: PlateGeometry, k_x: float, k_y: float) -> PlateModes:
 
 # --- suspension --------------------------------------------------------------------------
 
-_UNIT_MODELS = (Passive, Skyhook, MRBoucWen, MRLuGre)
+_UNIT_MODELS = (Passive, Skyhook, MRBoucWen, MRLuGre, DamperSuspension)
 
 
 @dataclass(frozen=True)
@@ -487,7 +487,7 @@ class PlateSuspension:
             unit = getattr(self, axis)
             if not isinstance(unit, _UNIT_MODELS):
                 raise InputError(
-                    f"plate suspension {axis}: must be a Passive, Skyhook, MRBoucWen or MRLuGre model, "
+                    f"plate suspension {axis}: must be a Passive, Skyhook, MRBoucWen, MRLuGre or DamperSuspension model, "
                     f"got {type(unit).__name__}; build one from platform_suspension.models"
                 )
         if self.geometry is None:

@@ -36,8 +36,13 @@ import warnings
 from dataclasses import dataclass
 
 from ..errors import InputError
+from .bouc_wen import BOUC_WEN, bouc_wen_vector
+from .damper_model import PARAMETER_VECTOR_SIZE, DamperModel
 from .defaults import DEFAULT_BOUC_WEN_SET, DEFAULT_LUGRE_SET
+from .lugre import LUGRE, lugre_vector
 from .parameter_sets import DamperParameterSet, load_parameter_set
+from .passive import VISCOUS
+from .skyhook import SKYHOOK
 
 #: Number of springs of one unit; each has stiffness k (SPEC 2).
 SPRINGS_PER_UNIT = 4
@@ -74,9 +79,38 @@ def _non_negative(value, name: str, model: str, unit: str) -> float:
 
 
 class _Replace:
-    """Shared helpers of the suspension dataclasses."""
+    """Shared helpers of the suspension dataclasses.
+
+    Every suspension names its damper's :class:`~platform_suspension.models.damper_model.DamperModel`
+    (``damper_model``), the design variable that sets the damper's level (``level_variable``)
+    and gives its packed parameter vector (:meth:`parameter_vector`): that is all a solver
+    needs to know of it.
+    """
 
     design_variables: tuple[str, ...] = ()
+    damper_model = VISCOUS
+    level_variable = "c"
+    n_dampers = 1
+    delay = 0.0
+
+    @property
+    def level(self) -> float:
+        """Value of the damper's level: c or c_sky [N s/m], or the MR command [V or A]."""
+        return float(getattr(self, self.level_variable))
+
+    @property
+    def lag(self) -> float:
+        """Command lag time constant in use [s]; 0 when there is none."""
+        return 0.0
+
+    def parameter_vector(self) -> tuple:
+        """The damper's packed parameter vector (zeros for a model without parameters)."""
+        return (0.0,) * PARAMETER_VECTOR_SIZE
+
+    def fastest_rate(self, mass: float) -> float:
+        """Fastest mechanical rate the damper gives a unit of `mass` at the top of its command
+        range [1/s] (0 when the model states none): the default time step keeps it small."""
+        return 0.0
 
     def replace(self, **changes):
         """A copy with some fields changed (validated like a new instance).
@@ -138,6 +172,8 @@ class Passive(_Replace):
     c: float
 
     design_variables = ("k", "c")
+    damper_model = VISCOUS
+    level_variable = "c"
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "k", _positive(self.k, "stiffness k", "Passive", "N/m"))
@@ -170,6 +206,8 @@ class Skyhook(_Replace):
     c_sky: float
 
     design_variables = ("k", "c_sky")
+    damper_model = SKYHOOK
+    level_variable = "c_sky"
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "k", _positive(self.k, "stiffness k", "Skyhook", "N/m"))
@@ -223,6 +261,10 @@ class _MR(_Replace):
     def damper_parameters(self) -> dict[str, float]:
         """The parameter set's values with the force-size factor applied (SI units)."""
         return self.parameter_set.scaled_parameters(self.scale)
+
+    def fastest_rate(self, mass: float) -> float:
+        top = self.parameter_set.command_range[1]
+        return float(self.damper_model.fastest_rate(self.damper_parameters(), top, mass, self.n_dampers))
 
     @property
     def lag(self) -> float:
@@ -284,11 +326,16 @@ class MRBoucWen(_MR):
     delay: float = 0.0
 
     design_variables = ("k", "command")
+    damper_model = BOUC_WEN
+    level_variable = "command"
     _model_name = "bouc-wen"
     _default_set = DEFAULT_BOUC_WEN_SET
 
     def __post_init__(self) -> None:
         self._validate_mr()
+
+    def parameter_vector(self) -> tuple:
+        return bouc_wen_vector(self.damper_parameters())
 
     @property
     def static_offset(self) -> float:
@@ -348,6 +395,8 @@ class MRLuGre(_MR):
     n_dampers: int = 2
 
     design_variables = ("k", "command")
+    damper_model = LUGRE
+    level_variable = "command"
     _model_name = "lugre"
     _default_set = DEFAULT_LUGRE_SET
 
@@ -362,10 +411,85 @@ class MRLuGre(_MR):
         n = int(n)
         object.__setattr__(self, "n_dampers", n)
 
+    def parameter_vector(self) -> tuple:
+        return lugre_vector(self.damper_parameters())
+
     @property
     def static_offset(self) -> float:
         """Static equilibrium relative displacement [m]: 0 (the LuGre damper has no preload)."""
         return 0.0
+
+
+@dataclass(frozen=True)
+class DamperSuspension(_Replace):
+    """Unit with springs and a damper of any :class:`DamperModel`: the extension point.
+
+    ``m x'' + n_d F + 4k (x - u) = 0`` with F the force law of `damper_model`: a model written
+    outside the package runs wherever a built-in one does (one unit, the plate, batches).
+
+    Parameters
+    ----------
+    model : DamperModel
+        The damper's definition.
+    k : float
+        Stiffness of one of the four springs [N/m].
+    level : float, default 0
+        The damper's design level, passed to its force law (for an on-off law, the level
+        applied while the law is on).
+    parameters : mapping or sequence of float
+        The model's parameters (by name, or in the model's order).
+    n_dampers : int, default 1
+        Identical dampers in parallel.
+    command_lag : float or None
+        First-order lag of the command [s].
+    delay : float
+        Pure delay of the command [s].
+
+    Examples
+    --------
+    See ``examples/custom_damper.py``.
+    """
+
+    model: DamperModel
+    k: float
+    level: float = 0.0
+    parameters: object = ()
+    n_dampers: int = 1
+    command_lag: float | None = None
+    delay: float = 0.0
+
+    design_variables = ("k", "level")
+    level_variable = "level"
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.model, DamperModel):
+            raise InputError(f"model must be a DamperModel, got {type(self.model).__name__}; "
+                             f"build one with platform_suspension.models.DamperModel")
+        name = f"DamperSuspension({self.model.name})"
+        object.__setattr__(self, "k", _positive(self.k, "stiffness k", name, "N/m"))
+        object.__setattr__(self, "level", _non_negative(self.level, "level", name, self.damper_model.level_unit))
+        object.__setattr__(self, "parameters", self.damper_model.pack(self.parameters))
+        n = self.n_dampers
+        if isinstance(n, bool) or not isinstance(n, numbers.Integral) or n < 1:
+            raise InputError(f"{name}: n_dampers must be a whole number >= 1, got {n!r}")
+        if self.command_lag is not None:
+            object.__setattr__(self, "command_lag", _non_negative(self.command_lag, "command_lag", name, "s"))
+        object.__setattr__(self, "delay", _non_negative(self.delay, "delay", name, "s"))
+
+    @property
+    def damper_model(self) -> DamperModel:
+        """The damper's definition (`model`)."""
+        return self.model
+
+    @property
+    def lag(self) -> float:
+        return 0.0 if self.command_lag is None else float(self.command_lag)
+
+    def parameter_vector(self) -> tuple:
+        return self.parameters
+
+    def label(self) -> str:
+        return f"{self.damper_model.name}(k={self.k:.6g} N/m, level={self.level:.6g} {self.damper_model.level_unit})"
 
 
 #: The suspension model classes, by the names the command line uses.

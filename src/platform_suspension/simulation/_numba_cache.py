@@ -1,10 +1,12 @@
 """Keep numba's on-disk cache of compiled kernels consistent with the modules they inline.
 
-numba keys the cache of a function on the source file that defines it only. The kernels
-inline the damper functions of ``forces.py``: after an upgrade (or an edit) that changes
-``forces.py`` but not the kernels' own file, numba would load kernels compiled from the old
-damper code. :func:`flush_if_dependencies_changed` records a digest of the dependency files
-next to each kernel's cache and flushes that cache when the digest changes.
+numba keys the cache of a function on the source file that defines it only. A kernel that
+inlines compiled helpers of another file (the plate kernels use the unit scheme's helpers in
+``kernels.py``) would, after an edit of that file alone, load code compiled from the old
+helpers. :func:`flush_if_dependencies_changed` records a digest of the dependency files next
+to each kernel's cache and flushes that cache when the digest changes. The damper models'
+laws are not inlined: the kernels call them as function values, and each law's own cache
+follows its own file.
 """
 
 from __future__ import annotations
@@ -56,3 +58,33 @@ def flush_if_dependencies_changed(dispatchers, dependencies) -> None:
             write_text_atomic(stamp, digest)
         except (OSError, ValueError):
             continue
+
+
+def quiet_first_class_functions() -> None:
+    """Silence numba's notice that first-class function values are experimental.
+
+    The integrators take each damper model's compiled laws as function values (one cached
+    kernel for every model, a user's included); numba warns about that feature on every
+    compilation, which is noise to a user.
+    """
+    import warnings
+
+    from numba.core.errors import NumbaExperimentalFeatureWarning
+
+    warnings.filterwarnings("ignore", category=NumbaExperimentalFeatureWarning)
+
+
+def call_kernel(kernel, *args):
+    """Call a compiled kernel that takes damper laws as function values, without numba's notice.
+
+    The notice that first-class function values are experimental is issued at every call's
+    argument typing; it says nothing to a user, and a caller that turns warnings into errors
+    must not see it.
+    """
+    import warnings
+
+    from numba.core.errors import NumbaExperimentalFeatureWarning
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", NumbaExperimentalFeatureWarning)
+        return kernel(*args)

@@ -17,24 +17,19 @@ from typing import Mapping
 import numpy as np
 
 from ..errors import InputError, SimulationError
-from ..models import SPRINGS_PER_UNIT, MRBoucWen, MRLuGre, Passive, Skyhook
+from ..models import SPRINGS_PER_UNIT, DamperModel
 from ..models.suspensions import CommandRangeWarning
 from . import kernels
-from .forces import DAMPER_VECTOR_SIZE, bouc_wen_vector, lugre_vector
+from ._numba_cache import call_kernel
 from .results import BatchMetrics, SimulationResult, StrokeResponse
 
-#: Integration rate (sample rate x sub-steps) each model needs at least [1/s]. Chosen from
-#: the step-size study of the test suite (tests/test_simulation_convergence.py): at these
-#: rates the study's metrics are within about 1e-3 of the converged values (passive 1e-10,
-#: skyhook 1e-5, LuGre 1e-5, Bouc-Wen 5e-4 to 1e-3 at the harshest switching). The passive
-#: unit is integrated at fourth order; switching and the dampers' internal states make the
-#: others first (sliding skyhook) to second order.
-INTEGRATION_RATE = {
-    kernels.PASSIVE: 800.0,
-    kernels.SKYHOOK: 800.0,
-    kernels.BOUC_WEN: 800.0,
-    kernels.LUGRE: 800.0,
-}
+#: Integration rate (sample rate x sub-steps) every model gets at least [1/s]. Chosen from
+#: the step-size study of the test suite (tests/test_simulation_convergence.py): at this rate
+#: the study's metrics are within about 1e-3 of the converged values (passive 1e-10, skyhook
+#: 1e-5, LuGre 1e-5, Bouc-Wen 5e-4 to 1e-3 at the harshest switching). The passive unit is
+#: integrated at fourth order; switching and the dampers' internal states make the others
+#: first (sliding skyhook) to second order.
+INTEGRATION_RATE = 800.0
 
 #: Largest product of the sub-step and the fastest mechanical rate of an MR unit at the top of
 #: its command range (damping rate, stick frequency) the default sub-steps allow; RK4 is
@@ -45,30 +40,27 @@ MAX_STEP_RATE_PRODUCT = 0.5
 #: weighted RMS needs in full) stay below about 16 MB.
 _BLOCK_BYTES = 16e6
 
-_LEVEL_NAME = {kernels.PASSIVE: "c", kernels.SKYHOOK: "c_sky", kernels.BOUC_WEN: "command", kernels.LUGRE: "command"}
+def damper_model_of(suspension) -> DamperModel:
+    """The :class:`DamperModel` of a suspension design, checked.
+
+    Raises
+    ------
+    InputError
+        `suspension` is not a suspension design.
+    """
+    model = getattr(suspension, "damper_model", None)
+    if not isinstance(model, DamperModel) or not hasattr(suspension, "parameter_vector"):
+        raise InputError(
+            f"suspension must be a Passive, Skyhook, MRBoucWen, MRLuGre or DamperSuspension model, got "
+            f"{type(suspension).__name__}; build one from platform_suspension.models"
+        )
+    return model
 
 
-def _model_code(suspension) -> int:
-    if isinstance(suspension, Passive):
-        return kernels.PASSIVE
-    if isinstance(suspension, Skyhook):
-        return kernels.SKYHOOK
-    if isinstance(suspension, MRBoucWen):
-        return kernels.BOUC_WEN
-    if isinstance(suspension, MRLuGre):
-        return kernels.LUGRE
-    raise InputError(
-        f"suspension must be a Passive, Skyhook, MRBoucWen or MRLuGre model, got {type(suspension).__name__}; "
-        f"build one from platform_suspension.models"
-    )
-
-
-def _damper_vector(model: int, suspension) -> tuple:
-    if model == kernels.BOUC_WEN:
-        return bouc_wen_vector(suspension.damper_parameters())
-    if model == kernels.LUGRE:
-        return lugre_vector(suspension.damper_parameters())
-    return (0.0,) * DAMPER_VECTOR_SIZE
+def kernel_model(suspension) -> tuple:
+    """What the kernels take of a suspension's damper: ``(laws, switching, command_is_level, p)``."""
+    model = damper_model_of(suspension)
+    return model.laws, model.switching, model.level == "command", tuple(suspension.parameter_vector())
 
 
 def _mass(mass) -> float:
@@ -81,10 +73,9 @@ def _mass(mass) -> float:
     return value
 
 
-def _design_vector(model: int, suspension, mass: float) -> tuple:
+def _design_vector(suspension, mass: float) -> tuple:
     # Order: kernels.Q_MASS, Q_STIFFNESS, Q_LEVEL, Q_DAMPERS.
-    return (float(mass), float(suspension.total_stiffness), float(getattr(suspension, _LEVEL_NAME[model])),
-            float(getattr(suspension, "n_dampers", 1)))
+    return (float(mass), float(suspension.total_stiffness), suspension.level, float(suspension.n_dampers))
 
 
 def default_substeps(suspension, mass: float, fs: float) -> int:
@@ -96,7 +87,7 @@ def default_substeps(suspension, mass: float, fs: float) -> int:
 
     Parameters
     ----------
-    suspension : Passive, Skyhook, MRBoucWen or MRLuGre
+    suspension : Passive, Skyhook, MRBoucWen, MRLuGre or DamperSuspension
         The model (its design variables are not used).
     mass : float
         Platform mass [kg].
@@ -107,27 +98,17 @@ def default_substeps(suspension, mass: float, fs: float) -> int:
     -------
     int
         ``max(ceil(rate / fs), ceil(lambda / (0.5 fs)))`` rounded up to an even number, with
-        rate the model's :data:`INTEGRATION_RATE` and lambda the fastest mechanical rate of
-        an MR damper at the top of its parameter set's command range (Bouc-Wen: c1/m; LuGre:
-        the bristle stick frequency and damping rate). Even, so that the half-sample instants
+        rate :data:`INTEGRATION_RATE` and lambda the fastest mechanical rate the damper model
+        states at the top of its parameter set's command range (``DamperModel.fastest_rate``;
+        Bouc-Wen: c1/m; LuGre: the bristle stick frequency and damping rate). Even, so that the half-sample instants
         of the interval-mean acceleration are sub-step nodes (an odd number uses the RK4
         dense output there, less accurate across a switch).
     """
-    model = _model_code(suspension)
+    damper_model_of(suspension)
     mass = _mass(mass)
     fs = float(fs)
-    n = math.ceil(INTEGRATION_RATE[model] / fs - 1e-9)
-    rate = 0.0
-    if model in (kernels.BOUC_WEN, kernels.LUGRE):
-        p = suspension.damper_parameters()
-        top = suspension.parameter_set.command_range[1]
-        if model == kernels.BOUC_WEN:
-            rate = (p["c1a"] + p["c1b"] * top) / mass
-        else:
-            nd = suspension.n_dampers
-            sigma0 = p["sigma0a"] * top + p["sigma0b"]
-            damping = (p["sigma1a"] + p["sigma2a"]) * top + p["sigma1b"] + p["sigma2b"]
-            rate = max(math.sqrt(nd * sigma0 / mass), nd * damping / mass)
+    n = math.ceil(INTEGRATION_RATE / fs - 1e-9)
+    rate = suspension.fastest_rate(mass)
     n = max(n, math.ceil(rate / (MAX_STEP_RATE_PRODUCT * fs) - 1e-9), 1)
     return int(n + n % 2)
 
@@ -175,7 +156,7 @@ def _lag(suspension) -> float:
     return float(getattr(suspension, "lag", 0.0))
 
 
-def _diverged_message(label: str, t: float, substeps: int) -> str:
+def diverged_message(label: str, t: float, substeps: int) -> str:
     return (
         f"{label} diverged at t = {t:.4g} s; reduce the time step (substeps={2 * substeps} or more) "
         f"or check that the design values are physical"
@@ -191,7 +172,7 @@ def simulate(suspension, mass, base, duration=None, *, start=0.0, substeps=None)
 
     Parameters
     ----------
-    suspension : Passive, Skyhook, MRBoucWen or MRLuGre
+    suspension : Passive, Skyhook, MRBoucWen, MRLuGre or DamperSuspension
         The suspension design.
     mass : float
         Platform mass [kg] (the study: 220 kg in x, 170 kg in y).
@@ -222,20 +203,20 @@ def simulate(suspension, mass, base, duration=None, *, start=0.0, substeps=None)
     ----------
     .. [1] The study, Eq. 1-26.
     """
-    model = _model_code(suspension)
+    laws, switching, command_is_level, p = kernel_model(suspension)
     mass = _mass(mass)
     window, u, ud, fs, t0 = _base_window(base, start, duration)
     substeps = _substeps(substeps, suspension, mass, fs)
-    q = _design_vector(model, suspension, mass)
-    p = _damper_vector(model, suspension)
+    q = _design_vector(suspension, mass)
     n = u.size
     hist = np.empty((kernels.OUT_ROWS, n))
     acc = np.empty(n)
-    status, index, _ = kernels.integrate_unit(
-        model, q, p, u, ud, fs, substeps, _delay_steps(suspension, fs, substeps), _lag(suspension), True, hist, acc
+    status, index, _ = call_kernel(
+        kernels.integrate_unit, laws, switching, command_is_level, q, p, u, ud, fs, substeps, _delay_steps(suspension, fs, substeps),
+        _lag(suspension), True, hist, acc
     )
     if status != kernels.STATUS_OK:
-        raise SimulationError(_diverged_message(suspension.label(), t0 + index / fs, substeps))
+        raise SimulationError(diverged_message(suspension.label(), t0 + index / fs, substeps))
     hist.setflags(write=False)
     base_u = u.copy()
     base_u.setflags(write=False)
@@ -254,7 +235,7 @@ def simulate(suspension, mass, base, duration=None, *, start=0.0, substeps=None)
         fs=fs,
         suspension=suspension,
         mass=mass,
-        static_offset=float(kernels.static_offset(model, q, p)),
+        static_offset=float(call_kernel(kernels.static_offset, laws, q, p)),
         substeps=substeps,
     )
 
@@ -294,7 +275,7 @@ def simulate_batch(suspension, designs, mass, base, duration=None, *, start=0.0,
 
     Parameters
     ----------
-    suspension : Passive, Skyhook, MRBoucWen or MRLuGre
+    suspension : Passive, Skyhook, MRBoucWen, MRLuGre or DamperSuspension
         Template: fixes the model, parameter set, force-size factor, command lag and delay
         (and the values of design variables not given in `designs`).
     designs : mapping of str to 1-D array
@@ -346,12 +327,12 @@ def simulate_batch(suspension, designs, mass, base, duration=None, *, start=0.0,
     """
     from ..iso2631 import weighted_rms
 
-    model = _model_code(suspension)
+    laws, switching, command_is_level, p = kernel_model(suspension)
     mass = _mass(mass)
     arrays, n_cand = _candidate_arrays(suspension, designs)
     window, u, ud, fs, t0 = _base_window(base, start, duration)
     substeps = _substeps(substeps, suspension, mass, fs)
-    level_name = _LEVEL_NAME[model]
+    level_name = suspension.level_variable
     k = arrays.get("k", np.full(n_cand, float(suspension.k)))
     level = arrays.get(level_name, np.full(n_cand, float(getattr(suspension, level_name))))
     if np.any(k <= 0):
@@ -360,7 +341,7 @@ def simulate_batch(suspension, designs, mass, base, duration=None, *, start=0.0,
     if np.any(level < 0):
         bad = int(np.flatnonzero(level < 0)[0])
         raise InputError(f"candidate {bad}: {level_name} = {level[bad]:g} must be >= 0; give zero or positive values")
-    if model in (kernels.BOUC_WEN, kernels.LUGRE):
+    if hasattr(suspension, "parameter_set"):
         pset = suspension.parameter_set
         lo, hi = pset.command_range
         above = level > hi
@@ -377,8 +358,7 @@ def simulate_batch(suspension, designs, mass, base, duration=None, *, start=0.0,
     q[:, kernels.Q_MASS] = mass
     q[:, kernels.Q_STIFFNESS] = SPRINGS_PER_UNIT * k  # exact, as the model's total_stiffness
     q[:, kernels.Q_LEVEL] = level
-    q[:, kernels.Q_DAMPERS] = float(getattr(suspension, "n_dampers", 1))
-    p = _damper_vector(model, suspension)
+    q[:, kernels.Q_DAMPERS] = float(suspension.n_dampers)
     delay_steps = _delay_steps(suspension, fs, substeps)
     lag = _lag(suspension)
     n = u.size
@@ -392,14 +372,14 @@ def simulate_batch(suspension, designs, mass, base, duration=None, *, start=0.0,
     for i0 in range(0, n_cand, rows):
         i1 = min(n_cand, i0 + rows)
         m = i1 - i0
-        kernels.integrate_batch(model, q[i0:i1], p, u, ud, fs, substeps, delay_steps, lag,
+        call_kernel(kernels.integrate_batch, laws, switching, command_is_level, q[i0:i1], p, u, ud, fs, substeps, delay_steps, lag,
                                 acc[:m], sum_r2[:m], status[:m], index[:m])
         failed = np.flatnonzero(status[:m] != kernels.STATUS_OK)
         if failed.size:
             j = int(failed[0])
             label = _candidate_label(suspension, level_name, k[i0 + j], level[i0 + j])
             raise SimulationError(
-                f"candidate {i0 + j}: " + _diverged_message(label, t0 + index[j] / fs, substeps)
+                f"candidate {i0 + j}: " + diverged_message(label, t0 + index[j] / fs, substeps)
             )
         a_w[i0:i1] = weighted_rms(acc[:m], fs, weighting, axis=-1)
         r_rms[i0:i1] = np.sqrt(sum_r2[:m] / n)
@@ -445,8 +425,8 @@ def stroke_response(damper, displacement, velocity, fs, *, command=None, substep
     ----------
     .. [1] Spencer et al. (1997), Figs. 5-7 (characterisation at 2.5 Hz, 1.5 cm).
     """
-    model = _model_code(damper)
-    if model not in (kernels.BOUC_WEN, kernels.LUGRE):
+    model = damper_model_of(damper)
+    if model.level != "command":
         raise InputError(f"stroke_response needs an MR damper model (MRBoucWen or MRLuGre), got {type(damper).__name__}")
     r = np.array(displacement, dtype=float, order="C", copy=True)
     rd = np.array(velocity, dtype=float, order="C", copy=True)
@@ -463,6 +443,6 @@ def stroke_response(damper, displacement, velocity, fs, *, command=None, substep
     if substeps is None:
         substeps = max(1, math.ceil(20000.0 / fs - 1e-9))
     substeps = _substeps(substeps, damper, 1.0, fs)
-    force, z = kernels.imposed_stroke(model, _damper_vector(model, damper), cmd, r, rd, fs, substeps)
+    force, z = call_kernel(kernels.imposed_stroke, model.laws, tuple(damper.parameter_vector()), cmd, r, rd, fs, substeps)
     return StrokeResponse(time=np.arange(r.size) / fs, displacement=r, velocity=rd, force=force, internal=z,
                           command=cmd)

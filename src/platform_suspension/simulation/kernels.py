@@ -1,7 +1,7 @@
 """Compiled fixed-step integration of a base-excited platform unit (all suspension models).
 
 Equations (study, Eq. 1-26), absolute coordinates: ``x' = v``, ``m v' = -F - 4k (x - u)``,
-with F the damper force of the model (:mod:`~platform_suspension.simulation.forces`) and, for
+with F the damper force of the model (its :class:`~platform_suspension.models.DamperModel`) and, for
 the MR models, internal states (Bouc-Wen: y, z; LuGre: z).
 
 Scheme
@@ -27,7 +27,7 @@ update that is stable for any h:
 - LuGre z: ``z' = s - lambda(s) z`` is linear in z, so its update is the exact exponential
   solution with s and the command held at the interval's mid-point value (exponential
   mid-point rule, second order).
-- Bouc-Wen z: backward Euler (forces.bouc_wen_z_update, Newton inside an exact bracket) at
+- Bouc-Wen z: backward Euler (models.bouc_wen.bouc_wen_z_update, Newton inside an exact bracket) at
   the stage kinematics for the mid-point stages; at the end of the step the Richardson
   extrapolation ``2 BE(BE(z0, h/2), h/2) - BE(z0, h)`` limited to the envelope (second
   order; L-stable, as its amplification factor vanishes for stiff relaxation).
@@ -83,25 +83,39 @@ import math
 
 import numpy as np
 from numba import njit, prange
+from numba import types as nt
 
-from . import forces as _forces_module
-from ._numba_cache import flush_if_dependencies_changed
-from .forces import (
-    BW_K1,
-    BW_X0,
-    BW_ZMAX,
-    bouc_wen_force_prepared,
-    bouc_wen_prepare,
-    bouc_wen_z_solve,
-    bouc_wen_z_update_prepared,
-    lugre_force_prepared,
-    lugre_prepare,
-    lugre_z_update_prepared,
-    passive_force,
+from ..models.damper_model import (
+    FORCE_SIGNATURE,
+    PARAMETERS,
+    PREPARE_SIGNATURE,
+    STATIC_OFFSET_SIGNATURE,
+    Z_END_SIGNATURE,
+    Z_MID_SIGNATURE,
 )
+from ._numba_cache import quiet_first_class_functions
 
-# Model codes.
-PASSIVE, SKYHOOK, BOUC_WEN, LUGRE = 0, 1, 2, 3
+quiet_first_class_functions()
+
+# The damper model's compiled laws, as the kernels take them (DamperModel.laws): function
+# values of fixed signatures, so one compiled (and cached) kernel serves every model.
+LAW_PREPARE, LAW_FORCE, LAW_Z_MID, LAW_Z_END, LAW_STATIC_OFFSET = 0, 1, 2, 3, 4
+LAWS = nt.Tuple((nt.FunctionType(PREPARE_SIGNATURE), nt.FunctionType(FORCE_SIGNATURE),
+                 nt.FunctionType(Z_MID_SIGNATURE), nt.FunctionType(Z_END_SIGNATURE),
+                 nt.FunctionType(STATIC_OFFSET_SIGNATURE)))
+DESIGN = nt.UniTuple(nt.float64, 4)
+_VEC = nt.float64[::1]
+_MAT = nt.float64[:, ::1]
+_IVEC = nt.int64[::1]
+
+# Signatures of the entry points (explicit, so the laws are typed as function values).
+STATIC_OFFSET_KERNEL = nt.float64(LAWS, DESIGN, PARAMETERS)
+INTEGRATE_UNIT = nt.Tuple((nt.int64, nt.int64, nt.float64))(
+    LAWS, nt.boolean, nt.boolean, DESIGN, PARAMETERS, _VEC, _VEC, nt.float64, nt.int64, nt.int64, nt.float64,
+    nt.boolean, _MAT, _VEC)
+INTEGRATE_BATCH = nt.none(LAWS, nt.boolean, nt.boolean, _MAT, PARAMETERS, _VEC, _VEC, nt.float64, nt.int64, nt.int64,
+                          nt.float64, _MAT, _VEC, _IVEC, _IVEC)
+IMPOSED_STROKE = nt.Tuple((_VEC, _VEC))(LAWS, PARAMETERS, nt.float64, _VEC, _VEC, nt.float64, nt.int64)
 
 # Design vector q of one candidate.
 Q_MASS, Q_STIFFNESS, Q_LEVEL, Q_DAMPERS = 0, 1, 2, 3
@@ -147,12 +161,10 @@ def hermite_tables(fs, substeps):
     return cu, cv
 
 
-@njit(**_NJIT)
-def static_offset(model, q, p):
-    """Static equilibrium relative displacement [m]: k1 x0 / (4k + k1) for Bouc-Wen, else 0."""
-    if model == BOUC_WEN:
-        return p[BW_K1] * p[BW_X0] / (q[Q_STIFFNESS] + p[BW_K1])
-    return 0.0
+@njit(STATIC_OFFSET_KERNEL, **_NJIT)
+def static_offset(laws, q, p):
+    """Static equilibrium relative displacement of a unit [m] (the model's static_offset law)."""
+    return laws[LAW_STATIC_OFFSET](p, q[Q_STIFFNESS])
 
 
 @njit(**_NJIT)
@@ -171,81 +183,30 @@ def hermite_at(tau, period, u0, v0, u1, v1):
 
 
 @njit(**_NJIT)
-def _prepare(model, p, command):
-    """Damper coefficients at a command (forces.*_prepare); element 0 is the command."""
-    if model == BOUC_WEN:
-        return bouc_wen_prepare(p, command)
-    if model == LUGRE:
-        return lugre_prepare(p, command)
-    return (command, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+def prepare(laws, p, command):
+    """Damper coefficients at a command (the model's prepare law); element 0 is the command."""
+    return laws[LAW_PREPARE](p, command)
 
 
 @njit(**_NJIT)
-def _select(model, p, cc_off, cc_on, command):
+def select(laws, p, cc_off, cc_on, command):
     """Prepared coefficients at `command`: the on-off law's two levels are prepared once."""
     if command == cc_on[0]:
         return cc_on
     if command == cc_off[0]:
         return cc_off
-    return _prepare(model, p, command)
+    return laws[LAW_PREPARE](p, command)
 
 
 @njit(**_NJIT)
-def _force(model, q, p, cc, r, rd, v, y, z):
-    """Damper force [N] and Bouc-Wen y' [m/s] at a state, internal variable z given."""
-    if model == PASSIVE:
-        return passive_force(q[Q_LEVEL], rd), 0.0
-    if model == SKYHOOK:
-        # cc[0] is the on (1) / off (0) state of the law, held over the step.
-        return cc[0] * q[Q_LEVEL] * v, 0.0
-    if model == BOUC_WEN:
-        return bouc_wen_force_prepared(p, cc, r, rd, y, z)
-    f1, _ = lugre_force_prepared(cc, rd, z)
-    return q[Q_DAMPERS] * f1, 0.0
+def force(laws, q, p, cc, r, rd, v, y, z):
+    """Force of the unit's dampers [N] and the rate of the explicit internal state y."""
+    f1, yd = laws[LAW_FORCE](p, cc, r, rd, v, q[Q_LEVEL], y, z)
+    return q[Q_DAMPERS] * f1, yd
 
 
 @njit(**_NJIT)
-def _z_mid(model, p, cc, r, rd, y, z0, dt, s_mid):
-    """Internal variable at the sub-step mid-point (stages 2 and 3), over dt = h/2 from z0.
-
-    Bouc-Wen: backward Euler at the stage kinematics; LuGre: exact exponential at the
-    interval's mid-point relative velocity and command (second order).
-    """
-    if model == BOUC_WEN:
-        return bouc_wen_z_update_prepared(p, cc, r, rd, y, z0, dt)
-    if model == LUGRE:
-        return lugre_z_update_prepared(cc, s_mid, z0, dt)
-    return z0
-
-
-@njit(**_NJIT)
-def _z_end(model, p, cc, cc_mid, r, rd, y, z0, zm, dt, s_mid):
-    """Internal variable at the end of the sub-step (stage 4 and the new state), over dt.
-
-    Bouc-Wen: backward Euler extrapolated (Richardson) from one step of dt and two of dt/2,
-    ``2 BE(BE(z0, dt/2), dt/2) - BE(z0, dt)`` (the first half step is the mid-point value
-    `zm`), limited to the envelope: second order and L-stable (its amplification tends to 0
-    as the relaxation rate grows). LuGre: exact exponential at the mid-point relative velocity
-    and command (second order).
-    """
-    if model == BOUC_WEN:
-        half = 0.5 * dt
-        z_two = bouc_wen_z_solve(p, cc, r, rd, y, zm, half, 2.0 * zm - z0)
-        z_one = bouc_wen_z_solve(p, cc, r, rd, y, z0, dt, z_two)
-        z = 2.0 * z_two - z_one
-        zmax = p[BW_ZMAX]
-        if z > zmax:
-            z = zmax
-        elif z < -zmax:
-            z = -zmax
-        return z
-    if model == LUGRE:
-        return lugre_z_update_prepared(cc_mid, s_mid, z0, dt)
-    return z0
-
-
-@njit(**_NJIT)
-def _piece(model, q, p, cc_off, cc_on, x, v, y, z, dt, ub1, vb1, ubm, vbm, ube, vbe, c1, cq, cm, ce):
+def _piece(laws, q, p, cc_off, cc_on, x, v, y, z, dt, ub1, vb1, ubm, vbm, ube, vbe, c1, cq, cm, ce):
     """One classical RK4 step of length dt (the internal variable as in the module docstring).
 
     Base displacement/velocity at the start (1), mid-point (m) and end (e); command at the
@@ -253,13 +214,13 @@ def _piece(model, q, p, cc_off, cc_on, x, v, y, z, dt, ub1, vb1, ubm, vbm, ube, 
     """
     stiffness = q[Q_STIFFNESS]
     inv_mass = 1.0 / q[Q_MASS]
-    cc1 = _select(model, p, cc_off, cc_on, c1)
-    ccm = _select(model, p, cc_off, cc_on, cm)
-    cce = _select(model, p, cc_off, cc_on, ce)
+    cc1 = select(laws, p, cc_off, cc_on, c1)
+    ccm = select(laws, p, cc_off, cc_on, cm)
+    cce = select(laws, p, cc_off, cc_on, ce)
     hh = 0.5 * dt
     r1 = x - ub1
     rd1 = v - vb1
-    f1, yd1 = _force(model, q, p, cc1, r1, rd1, v, y, z)
+    f1, yd1 = force(laws, q, p, cc1, r1, rd1, v, y, z)
     a1 = -(f1 + stiffness * r1) * inv_mass
     x2 = x + hh * v
     v2 = v + hh * a1
@@ -267,24 +228,23 @@ def _piece(model, q, p, cc_off, cc_on, x, v, y, z, dt, ub1, vb1, ubm, vbm, ube, 
     r2 = x2 - ubm
     rd2 = v2 - vbm
     # One mid-point value of z serves stages 2 and 3 (its error is of the scheme's order).
-    zm = _z_mid(model, p, ccm if model == BOUC_WEN else _select(model, p, cc_off, cc_on, cq),
-                r2, rd2, y2, z, hh, 0.5 * (rd1 + rd2))
-    f2, yd2 = _force(model, q, p, ccm, r2, rd2, v2, y2, zm)
+    zm = laws[LAW_Z_MID](p, select(laws, p, cc_off, cc_on, cq), ccm, r2, rd2, y2, z, hh, 0.5 * (rd1 + rd2))
+    f2, yd2 = force(laws, q, p, ccm, r2, rd2, v2, y2, zm)
     a2 = -(f2 + stiffness * r2) * inv_mass
     x3 = x + hh * v2
     v3 = v + hh * a2
     y3 = y + hh * yd2
     r3 = x3 - ubm
     rd3 = v3 - vbm
-    f3, yd3 = _force(model, q, p, ccm, r3, rd3, v3, y3, zm)
+    f3, yd3 = force(laws, q, p, ccm, r3, rd3, v3, y3, zm)
     a3 = -(f3 + stiffness * r3) * inv_mass
     x4 = x + dt * v3
     v4 = v + dt * a3
     y4 = y + dt * yd3
     r4 = x4 - ube
     rd4 = v4 - vbe
-    z4 = _z_end(model, p, cce, ccm, r4, rd4, y4, z, zm, dt, 0.5 * (rd2 + rd3))
-    f4, yd4 = _force(model, q, p, cce, r4, rd4, v4, y4, z4)
+    z4 = laws[LAW_Z_END](p, cce, ccm, r4, rd4, y4, z, zm, dt, 0.5 * (rd2 + rd3))
+    f4, yd4 = force(laws, q, p, cce, r4, rd4, v4, y4, z4)
     a4 = -(f4 + stiffness * r4) * inv_mass
     sixth = dt / 6.0
     x_new = x + sixth * (v + 2.0 * v2 + 2.0 * v3 + v4)
@@ -294,7 +254,7 @@ def _piece(model, q, p, cc_off, cc_on, x, v, y, z, dt, ub1, vb1, ubm, vbm, ube, 
 
 
 @njit(**_NJIT)
-def _crossing(v0, rd0, v1, rd1):
+def crossing_fraction(v0, rd0, v1, rd1):
     """Fraction of a step at which the skyhook product x' (x' - u') changes sign.
 
     Each factor that changes sign is interpolated linearly; the earlier crossing counts.
@@ -308,7 +268,7 @@ def _crossing(v0, rd0, v1, rd1):
 
 
 @njit(**_NJIT)
-def _lagged(target, state, elapsed, lag):
+def lagged_command(target, state, elapsed, lag):
     """First-order lag output after `elapsed` seconds toward a held target (exact)."""
     if lag <= 0.0:
         return target
@@ -316,7 +276,7 @@ def _lagged(target, state, elapsed, lag):
 
 
 @njit(**_NJIT)
-def _two_pieces(model, q, p, cc_off, cc_on, x, v, y, z, h, theta, tau0, dtau, period, u0, v0, u1, v1,
+def _two_pieces(laws, q, p, cc_off, cc_on, x, v, y, z, h, theta, tau0, dtau, period, u0, v0, u1, v1,
                 lag_state, lag, target_a, target_b):
     """A sub-step split at fraction `theta` where the command target changes a -> b.
 
@@ -329,10 +289,10 @@ def _two_pieces(model, q, p, cc_off, cc_on, x, v, y, z, h, theta, tau0, dtau, pe
     if d1 > 0.0:
         ubm, vbm = hermite_at(tau0 + 0.5 * theta * dtau, period, u0, v0, u1, v1)
         c1 = lag_state if lag > 0.0 else target_a
-        cq = _lagged(target_a, lag_state, 0.25 * d1, lag)
-        cm = _lagged(target_a, lag_state, 0.5 * d1, lag)
-        ce = _lagged(target_a, lag_state, d1, lag)
-        x, v, y, z = _piece(model, q, p, cc_off, cc_on, x, v, y, z, d1, ub1, vb1, ubm, vbm, ubs, vbs,
+        cq = lagged_command(target_a, lag_state, 0.25 * d1, lag)
+        cm = lagged_command(target_a, lag_state, 0.5 * d1, lag)
+        ce = lagged_command(target_a, lag_state, d1, lag)
+        x, v, y, z = _piece(laws, q, p, cc_off, cc_on, x, v, y, z, d1, ub1, vb1, ubm, vbm, ubs, vbs,
                             c1, cq, cm, ce)
         if lag > 0.0:
             lag_state = ce
@@ -340,29 +300,35 @@ def _two_pieces(model, q, p, cc_off, cc_on, x, v, y, z, h, theta, tau0, dtau, pe
     if d2 > 0.0:
         ubm, vbm = hermite_at(tau0 + 0.5 * (1.0 + theta) * dtau, period, u0, v0, u1, v1)
         c1 = lag_state if lag > 0.0 else target_b
-        cq = _lagged(target_b, lag_state, 0.25 * d2, lag)
-        cm = _lagged(target_b, lag_state, 0.5 * d2, lag)
-        ce = _lagged(target_b, lag_state, d2, lag)
-        x, v, y, z = _piece(model, q, p, cc_off, cc_on, x, v, y, z, d2, ubs, vbs, ubm, vbm, ube, vbe,
+        cq = lagged_command(target_b, lag_state, 0.25 * d2, lag)
+        cm = lagged_command(target_b, lag_state, 0.5 * d2, lag)
+        ce = lagged_command(target_b, lag_state, d2, lag)
+        x, v, y, z = _piece(laws, q, p, cc_off, cc_on, x, v, y, z, d2, ubs, vbs, ubm, vbm, ube, vbe,
                             c1, cq, cm, ce)
         if lag > 0.0:
             lag_state = ce
     return x, v, y, z, lag_state
 
 
-@njit(**_NJIT)
-def integrate_unit(model, q, p, u, ud, fs, substeps, delay_steps, lag, store, hist, acc):
+@njit(INTEGRATE_UNIT, **_NJIT)
+def integrate_unit(laws, switching, command_is_level, q, p, u, ud, fs, substeps, delay_steps, lag, store, hist,
+                   acc):
     """Simulate one unit on a sampled base motion (scheme in the module docstring).
 
     Parameters
     ----------
-    model : int
-        PASSIVE, SKYHOOK, BOUC_WEN or LUGRE.
+    laws : tuple
+        The damper model's compiled laws (``DamperModel.laws``).
+    switching : bool
+        The model's command follows the on-off skyhook law.
+    command_is_level : bool
+        The design level is the damper's command (MR models); otherwise the law's command is
+        its on (1) / off (0) state and the level enters the force law as it is.
     q : tuple of float
         ``(m, 4k, level, n_dampers)``: mass [kg], total stiffness [N/m], damping c / c_sky
         [N s/m] or command level [V or A], number of dampers.
     p : tuple of float
-        Damper parameter vector (forces.py layout; unused for PASSIVE and SKYHOOK).
+        Damper parameter vector (the model's layout).
     u, ud : numpy.ndarray
         Base displacement [m] and velocity [m/s] at the samples.
     fs : float
@@ -395,7 +361,7 @@ def integrate_unit(model, q, p, u, ud, fs, substeps, delay_steps, lag, store, hi
     h = period / substeps
     dtau = 1.0 / substeps
     cu, cv = hermite_tables(fs, substeps)
-    r_eq = static_offset(model, q, p)
+    r_eq = static_offset(laws, q, p)
     stiffness = q[Q_STIFFNESS]
     mass = q[Q_MASS]
     x = u[0] + r_eq
@@ -410,10 +376,9 @@ def integrate_unit(model, q, p, u, ud, fs, substeps, delay_steps, lag, store, hi
         decay_quarter = math.exp(-0.25 * h / lag)
         decay_mid = math.exp(-0.5 * h / lag)
         decay_end = math.exp(-h / lag)
-    level = 1.0 if model == SKYHOOK else q[Q_LEVEL]
-    switching = model != PASSIVE
-    cc_off = _prepare(model, p, 0.0)
-    cc_on = _prepare(model, p, level)
+    level = q[Q_LEVEL] if command_is_level else 1.0
+    cc_off = prepare(laws, p, 0.0)
+    cc_on = prepare(laws, p, level)
     # Delay line of the on-off law: its value at the start of each sub-step and the fraction
     # of the sub-step at which it switched to the next one's value (1: no switch).
     ring_size = delay_steps + 2
@@ -464,7 +429,7 @@ def integrate_unit(model, q, p, u, ud, fs, substeps, delay_steps, lag, store, hi
             if j == 0:
                 rr = (x - ub1) - r_eq
                 sum_r2 += rr * rr
-                f_out, _ = _force(model, q, p, _select(model, p, cc_off, cc_on, c1), x - ub1, v - vb1, v, y, z)
+                f_out, _ = force(laws, q, p, select(laws, p, cc_off, cc_on, c1), x - ub1, v - vb1, v, y, z)
                 if not (abs(rr) < DIVERGENCE_LIMIT and abs(f_out) < 1e15):
                     return STATUS_DIVERGED, k, sum_r2
                 if store:
@@ -490,7 +455,7 @@ def integrate_unit(model, q, p, u, ud, fs, substeps, delay_steps, lag, store, hi
             if theta_a < 1.0 and on_b != on_a:
                 # The delayed law switches inside this sub-step, at a known fraction.
                 target_last = on_b * level
-                x, v, y, z, lag_state = _two_pieces(model, q, p, cc_off, cc_on, xs, vs, ys, zs, h, theta_a, j * dtau, dtau,
+                x, v, y, z, lag_state = _two_pieces(laws, q, p, cc_off, cc_on, xs, vs, ys, zs, h, theta_a, j * dtau, dtau,
                                                     period, u0, v0, u1, v1, lag_start, lag, target_a,
                                                     target_last)
             else:
@@ -503,20 +468,20 @@ def integrate_unit(model, q, p, u, ud, fs, substeps, delay_steps, lag, store, hi
                     cq = target_a
                     cm = target_a
                     ce = target_a
-                x, v, y, z = _piece(model, q, p, cc_off, cc_on, xs, vs, ys, zs, h, ub1, vb1, ubm, vbm, ube,
+                x, v, y, z = _piece(laws, q, p, cc_off, cc_on, xs, vs, ys, zs, h, ub1, vb1, ubm, vbm, ube,
                                     vbe, c1, cq, cm, ce)
                 if lag > 0.0:
                     lag_state = ce
             if switching:
                 on_end = 1.0 if v * (v - vbe) > 0.0 else 0.0
                 if on_end != on0:
-                    theta = _crossing(vs, vs - vb1, v, v - vbe)
+                    theta = crossing_fraction(vs, vs - vb1, v, v - vbe)
                     if delay_steps == 0:
                         # Event location: redo the sub-step switching at the crossing. The
                         # second part is not split again (a sliding motion chatters at the
                         # sub-step rate, averaging to the Filippov solution).
                         target_last = on_end * level
-                        x, v, y, z, lag_state = _two_pieces(model, q, p, cc_off, cc_on, xs, vs, ys, zs, h, theta, j * dtau,
+                        x, v, y, z, lag_state = _two_pieces(laws, q, p, cc_off, cc_on, xs, vs, ys, zs, h, theta, j * dtau,
                                                             dtau, period, u0, v0, u1, v1, lag_start, lag,
                                                             target_a, target_last)
                     else:
@@ -528,11 +493,11 @@ def integrate_unit(model, q, p, u, ud, fs, substeps, delay_steps, lag, store, hi
                     # Mid-point of this sub-step: cubic Hermite of v with the accelerations
                     # at both ends (third order, the RK4 dense output).
                     rs = xs - ub1
-                    f_s, _ = _force(model, q, p, _select(model, p, cc_off, cc_on, c1), rs, vs - vb1, vs, ys, zs)
+                    f_s, _ = force(laws, q, p, select(laws, p, cc_off, cc_on, c1), rs, vs - vb1, vs, ys, zs)
                     a_s = -(f_s + stiffness * rs) / mass
                     re = x - ube
                     c_e = lag_state if lag > 0.0 else target_last
-                    f_e, _ = _force(model, q, p, _select(model, p, cc_off, cc_on, c_e), re, v - vbe, v, y, z)
+                    f_e, _ = force(laws, q, p, select(laws, p, cc_off, cc_on, c_e), re, v - vbe, v, y, z)
                     a_e = -(f_e + stiffness * re) / mass
                     v_half = 0.5 * (vs + v) + 0.125 * h * (a_s - a_e)
                 # Mean acceleration over [t_k - T/2, t_k + T/2] (first sample: [t_0, t_0 + T/2]).
@@ -549,8 +514,8 @@ def integrate_unit(model, q, p, u, ud, fs, substeps, delay_steps, lag, store, hi
     return STATUS_OK, n, sum_r2
 
 
-@njit(parallel=True, **_NJIT)
-def integrate_batch(model, designs, p, u, ud, fs, substeps, delay_steps, lag, acc, sum_r2, status, index):
+@njit(INTEGRATE_BATCH, parallel=True, **_NJIT)
+def integrate_batch(laws, switching, command_is_level, designs, p, u, ud, fs, substeps, delay_steps, lag, acc, sum_r2, status, index):
     """Simulate many candidates (rows of `designs`) in parallel over the candidates.
 
     Each row is exactly :func:`integrate_unit` without the stored history, so a candidate's
@@ -568,15 +533,15 @@ def integrate_batch(model, designs, p, u, ud, fs, substeps, delay_steps, lag, ac
     dummy = np.empty((OUT_ROWS, 0))
     for i in prange(designs.shape[0]):
         q = (designs[i, Q_MASS], designs[i, Q_STIFFNESS], designs[i, Q_LEVEL], designs[i, Q_DAMPERS])
-        st, k, s2 = integrate_unit(model, q, p, u, ud, fs, substeps, delay_steps, lag,
+        st, k, s2 = integrate_unit(laws, switching, command_is_level, q, p, u, ud, fs, substeps, delay_steps, lag,
                                    False, dummy, acc[i])
         status[i] = st
         index[i] = k
         sum_r2[i] = s2
 
 
-@njit(**_NJIT)
-def imposed_stroke(model, p, command, r, rd, fs, substeps):
+@njit(IMPOSED_STROKE, **_NJIT)
+def imposed_stroke(laws, p, command, r, rd, fs, substeps):
     """Force of one MR damper driven by an imposed relative motion at a constant command.
 
     The internal states start at rest (y = r(0), z = 0) and are integrated with the scheme of
@@ -585,8 +550,8 @@ def imposed_stroke(model, p, command, r, rd, fs, substeps):
 
     Parameters
     ----------
-    model : int
-        BOUC_WEN or LUGRE.
+    laws : tuple
+        The damper model's compiled laws (``DamperModel.laws``).
     p : tuple of float
         Damper parameter vector.
     command : float
@@ -610,8 +575,8 @@ def imposed_stroke(model, p, command, r, rd, fs, substeps):
     hh = 0.5 * h
     cu, cv = hermite_tables(fs, substeps)
     q = (1.0, 0.0, 0.0, 1.0)
-    cc = _prepare(model, p, command)
-    force = np.empty(n)
+    cc = prepare(laws, p, command)
+    force_out = np.empty(n)
     zs = np.empty(n)
     y = r[0]
     z = 0.0
@@ -628,9 +593,9 @@ def imposed_stroke(model, p, command, r, rd, fs, substeps):
             m0 = 2 * j
             ra = cu[m0, 0] * r0 + cu[m0, 1] * v0 + cu[m0, 2] * r1 + cu[m0, 3] * v1
             va = cv[m0, 0] * r0 + cv[m0, 1] * v0 + cv[m0, 2] * r1 + cv[m0, 3] * v1
-            f1, yd1 = _force(model, q, p, cc, ra, va, va, y, z)
+            f1, yd1 = force(laws, q, p, cc, ra, va, va, y, z)
             if j == 0:
-                force[k] = f1
+                force_out[k] = f1
                 zs[k] = z
             if k == n - 1:
                 break
@@ -641,15 +606,15 @@ def imposed_stroke(model, p, command, r, rd, fs, substeps):
             re = cu[me, 0] * r0 + cu[me, 1] * v0 + cu[me, 2] * r1 + cu[me, 3] * v1
             ve = cv[me, 0] * r0 + cv[me, 1] * v0 + cv[me, 2] * r1 + cv[me, 3] * v1
             y2 = y + hh * yd1
-            zm = _z_mid(model, p, cc, rm, vm, y2, z, hh, 0.5 * (va + vm))
-            _, yd2 = _force(model, q, p, cc, rm, vm, vm, y2, zm)
+            zm = laws[LAW_Z_MID](p, cc, cc, rm, vm, y2, z, hh, 0.5 * (va + vm))
+            _, yd2 = force(laws, q, p, cc, rm, vm, vm, y2, zm)
             y3 = y + hh * yd2
-            _, yd3 = _force(model, q, p, cc, rm, vm, vm, y3, zm)
+            _, yd3 = force(laws, q, p, cc, rm, vm, vm, y3, zm)
             y4 = y + h * yd3
-            z = _z_end(model, p, cc, cc, re, ve, y4, z, zm, h, vm)
-            _, yd4 = _force(model, q, p, cc, re, ve, ve, y4, z)
+            z = laws[LAW_Z_END](p, cc, cc, re, ve, y4, z, zm, h, vm)
+            _, yd4 = force(laws, q, p, cc, re, ve, ve, y4, z)
             y = y + (h / 6.0) * (yd1 + 2.0 * yd2 + 2.0 * yd3 + yd4)
-    return force, zs
+    return force_out, zs
 
 
 @njit(**_NJIT)
@@ -661,9 +626,5 @@ def sum_of_squares(values):
     return total
 
 
-# The kernels inline forces.py: recompile them when it changes (numba tracks only this file).
-flush_if_dependencies_changed(
-    [obj for obj in list(globals().values())
-     if hasattr(obj, "py_func") and getattr(obj.py_func, "__module__", None) == __name__],
-    [_forces_module.__file__],
-)
+# The damper laws are called through function values (not inlined) and have their own caches;
+# numba tracks this file itself. Nothing else is inlined here.

@@ -61,24 +61,25 @@ from typing import Mapping
 
 import numpy as np
 from numba import njit, prange
+from numba import types as nt
 
 from ..errors import InputError, SimulationError
 from ..models.suspensions import SPRINGS_PER_UNIT, CommandRangeWarning
 from ..models.plate import UNIT_AXES, PlateSuspension, unit_jacobian, unit_shares
 from . import kernels
-from .engine import _damper_vector, _diverged_message, _model_code, default_substeps
-from .forces import bouc_wen_force_prepared, lugre_force_prepared, passive_force
+from ._numba_cache import call_kernel, flush_if_dependencies_changed
+from .engine import default_substeps, diverged_message, kernel_model
+from ..models.damper_model import PARAMETERS
 from .kernels import (
-    BOUC_WEN,
-    PASSIVE,
-    SKYHOOK,
-    _crossing,
-    _lagged,
-    _prepare,
-    _select,
-    _z_end,
-    _z_mid,
+    LAWS,
+    LAW_FORCE,
+    LAW_Z_END,
+    LAW_Z_MID,
+    crossing_fraction,
     hermite_at,
+    lagged_command,
+    prepare,
+    select,
     sum_of_squares,
 )
 
@@ -99,6 +100,18 @@ S_X, S_Y, S_THETA = 0, 1, 2
 S_SIZE = 3
 
 _NJIT = dict(cache=True, fastmath=False, nogil=True)
+
+# Signatures of the entry points (explicit, so the damper laws are typed as function values).
+_VEC, _MAT, _IVEC = nt.float64[::1], nt.float64[:, ::1], nt.int64[::1]
+_PAIR_LAWS, _PAIR_PARAMS = nt.UniTuple(LAWS, 2), nt.UniTuple(PARAMETERS, 2)
+_FLAGS = nt.boolean[:, ::1]
+STATIC_EQUILIBRIUM = _VEC(_PAIR_LAWS, _VEC, nt.float64, nt.float64, _PAIR_PARAMS, _MAT, _IVEC, _MAT, _VEC)
+INTEGRATE_PLATE = nt.Tuple((nt.int64, nt.int64))(
+    _PAIR_LAWS, _FLAGS, _VEC, nt.float64, nt.float64, _PAIR_PARAMS, _MAT, _IVEC, _MAT, _VEC, _VEC, _MAT, nt.float64,
+    nt.int64, _IVEC, _VEC, nt.boolean, _MAT, _MAT, _VEC)
+INTEGRATE_PLATE_BATCH = nt.none(
+    LAWS, LAWS, _FLAGS, _MAT, nt.float64, nt.float64, PARAMETERS, PARAMETERS, _MAT, _IVEC, _MAT, _VEC, _VEC, _MAT,
+    nt.float64, nt.int64, _IVEC, _VEC, nt.float64[:, :, ::1], _MAT, _IVEC, _IVEC)
 
 
 # --------------------------------------------------------------------------- kernels
@@ -174,19 +187,10 @@ def _accelerations(models, design, mass, inertia, params, cc_off, cc_on, spring_
     fx, fy, mz = _spring_forces(spring_moments, design[D_K], design[2 + D_K], xr, yr, cth, sth)
     for i in range(dm_axis.shape[0]):
         a = dm_axis[i]
-        model = models[a]
-        yd = 0.0
-        if model == PASSIVE:
-            f1 = passive_force(design[2 * a + D_LEVEL], rd[i])
-        elif model == SKYHOOK:
-            # cmd is the held on (1) / off (0) state of this damper's law.
-            f1 = cmd[i] * design[2 * a + D_LEVEL] * vabs[i]
-        elif model == BOUC_WEN:
-            cc = _select(model, params[a], cc_off[a], cc_on[a], cmd[i])
-            f1, yd = bouc_wen_force_prepared(params[a], cc, r[i], rd[i], yint[i], z[i])
-        else:
-            cc = _select(model, params[a], cc_off[a], cc_on[a], cmd[i])
-            f1, _ = lugre_force_prepared(cc, rd[i], z[i])
+        laws_a = models[a]
+        # cmd is the damper's command, or the held on (1) / off (0) state of its law.
+        cc = select(laws_a, params[a], cc_off[a], cc_on[a], cmd[i])
+        f1, yd = laws_a[LAW_FORCE](params[a], cc, r[i], rd[i], vabs[i], design[2 * a + D_LEVEL], yint[i], z[i])
         f = dm_share[i] * f1
         ydot[i] = yd
         force[i] = f
@@ -231,10 +235,11 @@ def _piece(models, design, mass, inertia, params, cc_off, cc_on, spring_moments,
     _kinematics(dm_axis, dm_d, c, s, x2, y2, vx2, vy2, om2, bm[0], bm[1], bm[2], bm[3], r, rd2, va, lv)
     for i in range(nd):
         a = dm_axis[i]
-        model = models[a]
+        laws_a = models[a]
         yt[i] = yint[i] + hh * yd1[i]
-        cc_z = _select(model, params[a], cc_off[a], cc_on[a], cm[i] if model == BOUC_WEN else cq[i])
-        zm[i] = _z_mid(model, params[a], cc_z, r[i], rd2[i], yt[i], z[i], hh, 0.5 * (rd1[i] + rd2[i]))
+        zm[i] = laws_a[LAW_Z_MID](params[a], select(laws_a, params[a], cc_off[a], cc_on[a], cq[i]),
+                                  select(laws_a, params[a], cc_off[a], cc_on[a], cm[i]), r[i], rd2[i], yt[i], z[i],
+                                  hh, 0.5 * (rd1[i] + rd2[i]))
     ax2, ay2, al2 = _accelerations(models, design, mass, inertia, params, cc_off, cc_on, spring_moments, dm_axis,
                                    dm_share, x2 - bm[0], y2 - bm[1], c, s, r, rd2, va, lv, yt, zm, cm, yd2, f)
 
@@ -255,11 +260,11 @@ def _piece(models, design, mass, inertia, params, cc_off, cc_on, spring_moments,
     _kinematics(dm_axis, dm_d, c, s, x4, y4, vx4, vy4, om4, be[0], be[1], be[2], be[3], r, rd4, va, lv)
     for i in range(nd):
         a = dm_axis[i]
-        model = models[a]
+        laws_a = models[a]
         yt[i] = yint[i] + dt * yd3[i]
-        z4[i] = _z_end(model, params[a], _select(model, params[a], cc_off[a], cc_on[a], ce[i]),
-                       _select(model, params[a], cc_off[a], cc_on[a], cm[i]), r[i], rd4[i], yt[i], z[i], zm[i], dt,
-                       0.5 * (rd2[i] + rd3[i]))
+        z4[i] = laws_a[LAW_Z_END](params[a], select(laws_a, params[a], cc_off[a], cc_on[a], ce[i]),
+                                  select(laws_a, params[a], cc_off[a], cc_on[a], cm[i]), r[i], rd4[i], yt[i], z[i],
+                                  zm[i], dt, 0.5 * (rd2[i] + rd3[i]))
     ax4, ay4, al4 = _accelerations(models, design, mass, inertia, params, cc_off, cc_on, spring_moments, dm_axis,
                                    dm_share, x4 - be[0], y4 - be[1], c, s, r, rd4, va, lv, yt, z4, ce, yd4, f)
 
@@ -292,9 +297,9 @@ def _commands(dm_axis, lag, w, target_row, duration):
         target = w[target_row, i]
         state = w[W_LAG, i]
         w[W_C1, i] = state if tau > 0.0 else target
-        w[W_CQ, i] = _lagged(target, state, 0.25 * duration, tau)
-        w[W_CM, i] = _lagged(target, state, 0.5 * duration, tau)
-        w[W_CE, i] = _lagged(target, state, duration, tau)
+        w[W_CQ, i] = lagged_command(target, state, 0.25 * duration, tau)
+        w[W_CM, i] = lagged_command(target, state, 0.5 * duration, tau)
+        w[W_CE, i] = lagged_command(target, state, duration, tau)
 
 
 @njit(**_NJIT)
@@ -399,7 +404,7 @@ def _equilibrium_solve(models, design, mass, inertia, params, cc_off, cc_on, spr
     return q
 
 
-@njit(**_NJIT)
+@njit(STATIC_EQUILIBRIUM, **_NJIT)
 def static_equilibrium(models, design, mass, inertia, params, spring_moments, dm_axis, dm_d, dm_share):
     """Static equilibrium ``(x_c - u, y_c - v, theta)`` of the plate at rest relative to its base.
 
@@ -413,7 +418,7 @@ def static_equilibrium(models, design, mass, inertia, params, spring_moments, dm
     numpy.ndarray, shape (3,)
         [m, m, rad].
     """
-    cc_off = (_prepare(models[0], params[0], 0.0), _prepare(models[1], params[1], 0.0))
+    cc_off = (prepare(models[0], params[0], 0.0), prepare(models[1], params[1], 0.0))
     w = np.zeros((W_ROWS, dm_axis.shape[0]))
     return _equilibrium_solve(models, design, mass, inertia, params, cc_off, cc_off, spring_moments, dm_axis, dm_d,
                               dm_share, w)
@@ -430,14 +435,45 @@ def _seat_velocity(st, seat_d):
 
 
 @njit(**_NJIT)
-def integrate_plate(models, design, mass, inertia, params, spring_moments, dm_axis, dm_d, dm_share, seat_d, base,
-                    fs, substeps, delay_steps, lag, store, hist, acc, sums):
+def _resolve(gx, gy, alpha, theta, k, acc, hist, store):
+    """Store a mean seat acceleration (cabin axes) resolved in the plate's axes at angle theta."""
+    c = math.cos(theta)
+    s = math.sin(theta)
+    acc[0, k] = c * gx + s * gy
+    acc[1, k] = -s * gx + c * gy
+    if store:
+        hist[OUT_SEAT_ACC_X, k] = acc[0, k]
+        hist[OUT_SEAT_ACC_Y, k] = acc[1, k]
+        hist[OUT_ALPHA, k] = alpha
+
+
+@njit(**_NJIT)
+def _state_acceleration(models, design, mass, inertia, params, cc_off, cc_on, spring_moments, dm_axis, dm_d,
+                        dm_share, st, yint, z, b, w, command_row):
+    """Accelerations ``(x_c'', y_c'', theta'')`` at a state with the commands of row `command_row`."""
+    c = math.cos(st[2])
+    s = math.sin(st[2])
+    _kinematics(dm_axis, dm_d, c, s, st[0], st[1], st[3], st[4], st[5], b[0], b[1], b[2], b[3], w[W_R], w[W_RD1],
+                w[W_VABS], w[W_LEVER])
+    out = np.empty(3)
+    out[0], out[1], out[2] = _accelerations(models, design, mass, inertia, params, cc_off, cc_on, spring_moments,
+                                            dm_axis, dm_share, st[0] - b[0], st[1] - b[1], c, s, w[W_R], w[W_RD1],
+                                            w[W_VABS], w[W_LEVER], yint, z, w[command_row], w[W_YD1], w[W_FORCE])
+    return out
+
+
+@njit(INTEGRATE_PLATE, **_NJIT)
+def integrate_plate(models, flags, design, mass, inertia, params, spring_moments, dm_axis, dm_d, dm_share, seat_d,
+                    base, fs, substeps, delay_steps, lag, store, hist, acc, sums):
     """Simulate the plate on a sampled base motion (scheme in the module docstring).
 
     Parameters
     ----------
-    models : numpy.ndarray of int64, shape (2,)
-        Model code (PASSIVE, SKYHOOK, BOUC_WEN, LUGRE) of the x and y dampers.
+    models : tuple of two tuples
+        The compiled laws (``DamperModel.laws``) of the x and y dampers.
+    flags : numpy.ndarray of bool, shape (2, 2)
+        Per axis: the command follows the on-off skyhook law; the design level is the
+        command (MR models; otherwise the law's command is its on/off state).
     design : numpy.ndarray, shape (4,)
         ``[k_x, level_x, k_y, level_y]``: the 1-DOF units' spring stiffness [N/m] and
         damping c / c_sky [N s/m] or command level [V or A].
@@ -489,9 +525,9 @@ def integrate_plate(models, design, mass, inertia, params, spring_moments, dm_ax
     dtau = 1.0 / substeps
     level = np.zeros(2)
     for a in range(2):
-        level[a] = 1.0 if models[a] == SKYHOOK else design[2 * a + D_LEVEL]
-    cc_off = (_prepare(models[0], params[0], 0.0), _prepare(models[1], params[1], 0.0))
-    cc_on = (_prepare(models[0], params[0], level[0]), _prepare(models[1], params[1], level[1]))
+        level[a] = design[2 * a + D_LEVEL] if flags[a, 1] else 1.0
+    cc_off = (prepare(models[0], params[0], 0.0), prepare(models[1], params[1], 0.0))
+    cc_on = (prepare(models[0], params[0], level[0]), prepare(models[1], params[1], level[1]))
     w = np.zeros((W_ROWS, nd))
     eq = _equilibrium_solve(models, design, mass, inertia, params, cc_off, cc_off, spring_moments, dm_axis, dm_d,
                             dm_share, w)
@@ -520,7 +556,7 @@ def integrate_plate(models, design, mass, inertia, params, spring_moments, dm_ax
     b1 = np.empty(4)
     bm = np.empty(4)
     be = np.empty(4)
-    switching = models[0] != PASSIVE or models[1] != PASSIVE
+    switching = flags[0, 0] or flags[1, 0]
     ring_size = max(delay_steps[0], delay_steps[1]) + 1
     ring = np.zeros((nd, ring_size))
     # The half-sample point lies at the end (even S) or the middle (odd S) of sub-step half_j.
@@ -551,7 +587,7 @@ def integrate_plate(models, design, mass, inertia, params, spring_moments, dm_ax
             # Each damper's law at the start of the sub-step, from its own point's motion.
             for i in range(nd):
                 a = dm_axis[i]
-                on0 = 1.0 if (models[a] != PASSIVE and va0[i] * rd0[i] > 0.0) else 0.0
+                on0 = 1.0 if (flags[a, 0] and va0[i] * rd0[i] > 0.0) else 0.0
                 w[W_ON0, i] = on0
                 d = delay_steps[a]
                 if d > 0:
@@ -616,12 +652,12 @@ def integrate_plate(models, design, mass, inertia, params, spring_moments, dm_ax
                 redo = False
                 for i in range(nd):
                     a = dm_axis[i]
-                    if models[a] == PASSIVE or delay_steps[a] > 0:
+                    if not flags[a, 0] or delay_steps[a] > 0:
                         continue  # a delayed law is held over the sub-step
                     on_end = 1.0 if w[W_VABS, i] * w[W_RD4, i] > 0.0 else 0.0
                     if on_end != w[W_ON0, i]:
                         w[W_TARGET_END, i] = on_end * level[a]
-                        w[W_SPLIT, i] = _crossing(va0[i], rd0[i], w[W_VABS, i], w[W_RD4, i])
+                        w[W_SPLIT, i] = crossing_fraction(va0[i], rd0[i], w[W_VABS, i], w[W_RD4, i])
                         redo = True
                 if redo:
                     st[:] = start
@@ -676,37 +712,9 @@ def integrate_plate(models, design, mass, inertia, params, spring_moments, dm_ax
     return kernels.STATUS_OK, n
 
 
-@njit(**_NJIT)
-def _resolve(gx, gy, alpha, theta, k, acc, hist, store):
-    """Store a mean seat acceleration (cabin axes) resolved in the plate's axes at angle theta."""
-    c = math.cos(theta)
-    s = math.sin(theta)
-    acc[0, k] = c * gx + s * gy
-    acc[1, k] = -s * gx + c * gy
-    if store:
-        hist[OUT_SEAT_ACC_X, k] = acc[0, k]
-        hist[OUT_SEAT_ACC_Y, k] = acc[1, k]
-        hist[OUT_ALPHA, k] = alpha
-
-
-@njit(**_NJIT)
-def _state_acceleration(models, design, mass, inertia, params, cc_off, cc_on, spring_moments, dm_axis, dm_d,
-                        dm_share, st, yint, z, b, w, command_row):
-    """Accelerations ``(x_c'', y_c'', theta'')`` at a state with the commands of row `command_row`."""
-    c = math.cos(st[2])
-    s = math.sin(st[2])
-    _kinematics(dm_axis, dm_d, c, s, st[0], st[1], st[3], st[4], st[5], b[0], b[1], b[2], b[3], w[W_R], w[W_RD1],
-                w[W_VABS], w[W_LEVER])
-    out = np.empty(3)
-    out[0], out[1], out[2] = _accelerations(models, design, mass, inertia, params, cc_off, cc_on, spring_moments,
-                                            dm_axis, dm_share, st[0] - b[0], st[1] - b[1], c, s, w[W_R], w[W_RD1],
-                                            w[W_VABS], w[W_LEVER], yint, z, w[command_row], w[W_YD1], w[W_FORCE])
-    return out
-
-
-@njit(parallel=True, **_NJIT)
-def integrate_plate_batch(models, designs, mass, inertia, params_x, params_y, spring_moments, dm_axis, dm_d, dm_share,
-                          seat_d, base, fs, substeps, delay_steps, lag, acc, sums, status, index):
+@njit(INTEGRATE_PLATE_BATCH, parallel=True, **_NJIT)
+def integrate_plate_batch(laws_x, laws_y, flags, designs, mass, inertia, params_x, params_y, spring_moments, dm_axis,
+                          dm_d, dm_share, seat_d, base, fs, substeps, delay_steps, lag, acc, sums, status, index):
     """Simulate many candidates (rows of `designs`) in parallel over the candidates.
 
     Each row is exactly :func:`integrate_plate` without the stored history, so a candidate's
@@ -716,6 +724,10 @@ def integrate_plate_batch(models, designs, mass, inertia, params_x, params_y, sp
     ----------
     designs : numpy.ndarray, shape (n_candidates, 4)
         Design rows ``[k_x, level_x, k_y, level_y]``.
+    laws_x, laws_y : tuple
+        Compiled laws of the x and y dampers.
+    flags : numpy.ndarray of bool, shape (2, 2)
+        As :func:`integrate_plate`.
     params_x, params_y : tuple of float
         Damper parameter vectors of the x and y dampers (numba's parallel loops take no
         nested tuples).
@@ -729,7 +741,8 @@ def integrate_plate_batch(models, designs, mass, inertia, params_x, params_y, sp
     dummy = np.empty((OUT_FIXED, 0))
     for i in prange(designs.shape[0]):
         # The pair is built inside the loop: a parallel loop cannot capture a nested tuple.
-        st, k = integrate_plate(models, designs[i], mass, inertia, (params_x, params_y), spring_moments, dm_axis,
+        st, k = integrate_plate((laws_x, laws_y), flags, designs[i], mass, inertia, (params_x, params_y),
+                                spring_moments, dm_axis,
                                 dm_d, dm_share, seat_d, base, fs, substeps, delay_steps, lag, False, dummy,
                                 acc[i], sums[i])
         status[i] = st
@@ -963,7 +976,8 @@ class PlateResult:
 class _Layout:
     """The plate's geometry and one suspension template packed for the kernels."""
 
-    models: np.ndarray
+    models: tuple
+    flags: np.ndarray
     params: tuple
     mass: float
     inertia: float
@@ -979,7 +993,7 @@ class _Layout:
     lag: np.ndarray
 
 
-def _layout(suspension: PlateSuspension) -> _Layout:
+def layout_of(suspension: PlateSuspension) -> _Layout:
     if not isinstance(suspension, PlateSuspension):
         raise InputError(
             f"suspension must be a PlateSuspension, got {type(suspension).__name__}; "
@@ -987,9 +1001,12 @@ def _layout(suspension: PlateSuspension) -> _Layout:
         )
     g = suspension.geometry
     units = [getattr(suspension, axis) for axis in UNIT_AXES]
-    models = np.array([_model_code(u) for u in units], dtype=np.int64)
-    # Two damper vectors of one length (forces.py layout): indexed by the axis in the kernels.
-    params = tuple(tuple(float(v) for v in _damper_vector(int(model), unit)) for model, unit in zip(models, units))
+    described = [kernel_model(u) for u in units]
+    # Per axis: the damper's laws, its flags, and its parameter vector (one length for all
+    # models), indexed by the axis in the kernels.
+    models = tuple(d[0] for d in described)
+    flags = np.array([[d[1], d[2]] for d in described], dtype=np.bool_)
+    params = tuple(tuple(float(v) for v in d[3]) for d in described)
     com = np.array(g.com)
 
     def pack(attachments):
@@ -1007,25 +1024,25 @@ def _layout(suspension: PlateSuspension) -> _Layout:
         moments[a] = [w.sum(), (w * dx).sum(), (w * dy).sum(), (w * dx * dx).sum(), (w * dy * dy).sum(),
                       (w * dx * dy).sum()]
     return _Layout(
-        models, params, g.mass, g.yaw_inertia, sp_axis, sp_d, sp_share, moments, dm_axis, dm_d,
+        models, flags, params, g.mass, g.yaw_inertia, sp_axis, sp_d, sp_share, moments, dm_axis, dm_d,
         suspension.damper_shares(), np.array(g.seat_point) - com,
         tuple(float(getattr(u, "delay", 0.0)) for u in units),
         np.array([float(getattr(u, "lag", 0.0)) for u in units]),
     )
 
 
-def _equilibrium(layout: _Layout, design: np.ndarray) -> np.ndarray:
+def equilibrium(layout: _Layout, design: np.ndarray) -> np.ndarray:
     """Static equilibrium ``(x_c - u, y_c - v, theta)`` of a packed design [m, m, rad]."""
-    return static_equilibrium(layout.models, design, layout.mass, layout.inertia, layout.params,
+    return call_kernel(static_equilibrium, layout.models, design, layout.mass, layout.inertia, layout.params,
                               layout.spring_moments, layout.dm_axis, layout.dm_d, layout.dm_share)
 
 
-def _design_row(suspension: PlateSuspension) -> np.ndarray:
+def design_row(suspension: PlateSuspension) -> np.ndarray:
     row = np.empty(D_SIZE)
     for a, axis in enumerate(UNIT_AXES):
         unit = getattr(suspension, axis)
         row[2 * a + D_K] = unit.k
-        row[2 * a + D_LEVEL] = float(getattr(unit, unit.design_variables[1]))
+        row[2 * a + D_LEVEL] = unit.level
     return row
 
 
@@ -1071,7 +1088,7 @@ def _check_substeps(substeps, suspension, fs) -> int:
     return int(substeps)
 
 
-def _base_motion(base, start, duration):
+def base_motion(base, start, duration):
     """Window the x and y cabin motion; returns (base array (4, n), fs, t0)."""
     if hasattr(base, "axis") and hasattr(base, "accelerations"):
         motions = (base.axis("x"), base.axis("y"))
@@ -1141,23 +1158,24 @@ def simulate_plate(suspension: PlateSuspension, base, duration=None, *, start=0.
     ----------
     .. [1] The study, Eq. 1-26, SPEC 7.
     """
-    layout = _layout(suspension)
-    arr, fs, t0 = _base_motion(base, start, duration)
+    layout = layout_of(suspension)
+    arr, fs, t0 = base_motion(base, start, duration)
     substeps = _check_substeps(substeps, suspension, fs)
     n = arr.shape[1]
     nd = layout.dm_axis.size
     hist = np.empty((OUT_FIXED + P_ROWS * nd, n))
     acc = np.empty((2, n))
     sums = np.empty(S_SIZE)
-    design = _design_row(suspension)
-    status, index = integrate_plate(
-        layout.models, design, layout.mass, layout.inertia, layout.params, layout.spring_moments,
+    design = design_row(suspension)
+    status, index = call_kernel(
+        integrate_plate,
+        layout.models, layout.flags, design, layout.mass, layout.inertia, layout.params, layout.spring_moments,
         layout.dm_axis, layout.dm_d, layout.dm_share, layout.seat_d, arr, fs, substeps,
         _delay_steps(layout, fs, substeps), layout.lag, True, hist, acc, sums,
     )
     if status != kernels.STATUS_OK:
-        raise SimulationError(_diverged_message(suspension.label(), t0 + index / fs, substeps))
-    eq = _equilibrium(layout, design)
+        raise SimulationError(diverged_message(suspension.label(), t0 + index / fs, substeps))
+    eq = equilibrium(layout, design)
     hist.setflags(write=False)
     per_damper = hist[OUT_FIXED:].reshape(nd, P_ROWS, n)
     base_disp = arr[[0, 2]]
@@ -1202,7 +1220,7 @@ def _candidate_rows(suspension: PlateSuspension, designs: Mapping) -> np.ndarray
             raise InputError(f"candidate {int(np.flatnonzero(~np.isfinite(arr))[0])}: {name} is not finite; give finite values")
         n = arr.size
         columns[name] = arr
-    rows = np.tile(_design_row(suspension), (n, 1))
+    rows = np.tile(design_row(suspension), (n, 1))
     for name, arr in columns.items():
         base_name, axis = name.rsplit("_", 1)
         a = 0 if axis == "x" else 1
@@ -1267,9 +1285,9 @@ def simulate_plate_batch(suspension: PlateSuspension, designs, base, duration=No
     """
     from ..iso2631 import weighted_rms
 
-    layout = _layout(suspension)
+    layout = layout_of(suspension)
     rows = _candidate_rows(suspension, designs)
-    arr, fs, t0 = _base_motion(base, start, duration)
+    arr, fs, t0 = base_motion(base, start, duration)
     substeps = _check_substeps(substeps, suspension, fs)
     delay_steps = _delay_steps(layout, fs, substeps)
     n_cand, n = rows.shape[0], arr.shape[1]
@@ -1283,8 +1301,10 @@ def simulate_plate_batch(suspension: PlateSuspension, designs, base, duration=No
     for i0 in range(0, n_cand, block):
         i1 = min(n_cand, i0 + block)
         m = i1 - i0
-        integrate_plate_batch(
-            layout.models, rows[i0:i1], layout.mass, layout.inertia, *layout.params, layout.spring_moments,
+        call_kernel(
+            integrate_plate_batch,
+            *layout.models, layout.flags, rows[i0:i1], layout.mass, layout.inertia, *layout.params,
+            layout.spring_moments,
             layout.dm_axis, layout.dm_d, layout.dm_share, layout.seat_d, arr, fs, substeps,
             delay_steps, layout.lag, acc[:m], sums[:m], status[:m], index[:m],
         )
@@ -1292,10 +1312,19 @@ def simulate_plate_batch(suspension: PlateSuspension, designs, base, duration=No
         if failed.size:
             j = int(failed[0])
             values = ", ".join(f"{k}={v:g}" for k, v in zip(suspension.design_variables, rows[i0 + j]))
-            raise SimulationError(f"candidate {i0 + j}: " + _diverged_message(f"Plate({values})", t0 + index[j] / fs, substeps))
+            raise SimulationError(f"candidate {i0 + j}: " + diverged_message(f"Plate({values})", t0 + index[j] / fs, substeps))
         a_w[i0:i1] = weighted_rms(acc[:m], fs, weighting, axis=-1)
         rms[i0:i1] = np.sqrt(sums[:m] / n)
     out = [np.ascontiguousarray(c) for c in (a_w[:, 0], a_w[:, 1], rms[:, S_X], rms[:, S_Y], rms[:, S_THETA])]
     for c in out:
         c.setflags(write=False)
     return PlateMetrics(*out, weighting)
+
+
+# The plate kernels inline the unit scheme's helpers (kernels.py): recompile them when it
+# changes (numba tracks only this file).
+flush_if_dependencies_changed(
+    [obj for obj in list(globals().values())
+     if hasattr(obj, "py_func") and getattr(obj.py_func, "__module__", None) == __name__],
+    [kernels.__file__],
+)

@@ -38,11 +38,11 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from ..errors import InputError, SimulationError
-from ..models import MRBoucWen, MRLuGre, Passive, Skyhook
+from .engine import damper_model_of
 from .results import SimulationResult
 
 #: Absolute tolerances per state [m, m/s, m (y), m (z), command unit].
-_ATOL = {"x": 1e-9, "v": 1e-8, "y": 1e-9, "z_bw": 1e-10, "z_lg": 1e-12, "lag": 1e-9}
+_ATOL = {"x": 1e-9, "v": 1e-8, "y": 1e-9, "z": 1e-12, "lag": 1e-9}
 
 
 class _BudgetExceeded(Exception):
@@ -71,57 +71,47 @@ class _HermiteBase:
         return ub, vb
 
 
-def _langevin(x: float) -> float:
-    if abs(x) < 1e-2:
-        return x / 3.0 - x ** 3 / 45.0 + 2.0 * x ** 5 / 945.0
-    return 1.0 / math.tanh(x) - 1.0 / x
-
-
 class _Model:
-    """Right-hand side and force of one unit, written from the study's equations."""
+    """Right-hand side and force of one unit from its damper model's definition.
+
+    The damper's force law, y' and z' come from the suspension's
+    :class:`~platform_suspension.models.DamperModel` (the same definition the compiled
+    kernels read); the stiff z is integrated here as an ordinary state by SciPy's stiff-aware
+    solver, the on-off law is evaluated at every right-hand-side call (Eq. 5-7), and the command
+    lag is an ordinary state: an independent integration of the same model.
+    """
 
     def __init__(self, suspension, mass: float) -> None:
+        model = damper_model_of(suspension)
         self.s = suspension
+        self.model = model
         self.m = float(mass)
-        self.K = 4.0 * float(suspension.k)  # four springs of stiffness k (Eq. 1)
-        self.lag = 0.0
+        self.K = float(suspension.total_stiffness)  # the springs together (Eq. 1)
+        self.p = tuple(suspension.parameter_vector())
+        self.level = suspension.level
+        self.n_dampers = float(suspension.n_dampers)
+        self.command_is_level = model.level == "command"
         self.names = ["x", "v"]
-        if isinstance(suspension, Passive):
-            self.kind = "passive"
-        elif isinstance(suspension, Skyhook):
-            self.kind = "skyhook"
-        elif isinstance(suspension, MRBoucWen):
-            self.kind = "bouc-wen"
-            self.p = suspension.damper_parameters()
-            self.names += ["y", "z_bw"]
-        elif isinstance(suspension, MRLuGre):
-            self.kind = "lugre"
-            self.p = suspension.damper_parameters()
-            self.nd = suspension.n_dampers
-            self.names += ["z_lg"]
-        else:
-            raise InputError(f"unsupported suspension {type(suspension).__name__}")
-        if self.kind in ("bouc-wen", "lugre"):
-            if suspension.delay > 0:
-                raise InputError("the SciPy reference does not model a pure command delay; use delay=0")
-            self.lag = suspension.lag
-            self.level = float(suspension.command)
-            if self.lag > 0:
-                self.names += ["lag"]
+        if "y" in model.internal_states:
+            self.names += ["y"]
+        if "z" in model.internal_states:
+            self.names += ["z"]
+        if suspension.delay > 0:
+            raise InputError("the SciPy reference does not model a pure command delay; use delay=0")
+        self.lag = suspension.lag
+        if self.lag > 0:
+            self.names += ["lag"]
 
     @property
     def r_eq(self) -> float:
-        if self.kind == "bouc-wen":
-            k1, x0 = self.p["k1"], self.p["x0"]
-            return k1 * x0 / (self.K + k1)
-        return 0.0
+        return float(self.model.static_offset(self.p, self.K))
 
     def initial_state(self, u0: float, v0: float) -> np.ndarray:
         r_eq = self.r_eq
         state = [u0 + r_eq, v0]
-        if self.kind == "bouc-wen":
-            state += [r_eq, 0.0]
-        elif self.kind == "lugre":
+        if "y" in self.model.internal_states:
+            state += [r_eq]
+        if "z" in self.model.internal_states:
             state += [0.0]
         if self.lag > 0:
             state += [0.0]
@@ -129,13 +119,11 @@ class _Model:
 
     def command(self, state, vb: float) -> tuple[float, float]:
         """(on-off law's target, applied command) at a state."""
+        if not self.model.switching:
+            return 0.0, 0.0
         v = state[1]
         on = 1.0 if v * (v - vb) > 0.0 else 0.0  # Eq. 5-7
-        if self.kind in ("passive",):
-            return 0.0, 0.0
-        if self.kind == "skyhook":
-            return on, on
-        target = on * self.level
+        target = on * (self.level if self.command_is_level else 1.0)
         applied = state[-1] if self.lag > 0 else target
         return target, applied
 
@@ -144,41 +132,24 @@ class _Model:
         x, v = state[0], state[1]
         r = x - ub
         rd = v - vb
-        target, I = self.command(state, vb)
-        if self.kind == "passive":
-            return self.s.c * rd, [], 0.0  # Eq. 1
-        if self.kind == "skyhook":
-            return (self.s.c_sky * v if I > 0 else 0.0), [], I  # Eq. 3-7
-        if self.kind == "bouc-wen":
-            p = self.p
-            y, z = state[2], state[3]
-            alpha = p["alpha_a"] + p["alpha_b"] * I  # Eq. 13
-            c0 = p["c0a"] + p["c0b"] * I  # Eq. 14
-            c1 = p["c1a"] + p["c1b"] * I  # Eq. 15
-            ydot = (alpha * z + c0 * rd + p["k0"] * (r - y)) / (c0 + c1)  # Eq. 9
-            w = rd - ydot
-            n = p["n"]
-            zdot = (-p["gamma"] * abs(w) * z * abs(z) ** (n - 1) - p["beta"] * w * abs(z) ** n
-                    + p["A"] * w)  # Eq. 10-12
-            force = c1 * ydot + p["k1"] * (r - p["x0"])  # Eq. 8
-            rates = [ydot, zdot]
-        else:
-            p = self.p
-            z = state[2]
-            s = rd
-            sigma0 = p["sigma0a"] * I + p["sigma0b"]
-            sigma1 = p["sigma1a"] * I + p["sigma1b"]
-            sigma2 = p["sigma2a"] * I + p["sigma2b"]
-            fc = p["F0"] + p["A_C"] * _langevin(I / p["B_C"])  # Eq. 22 (modified Langevin)
-            fs_ = p["F_SA"] * I + p["F_SB"]
-            vs = p["v_sA"] * I + p["v_sB"]
-            g = fc + (fs_ - fc) * math.exp(-((s / vs) ** 2))  # Eq. 19
-            zdot = s - sigma0 * abs(s) * z / g  # Eq. 18
-            force = self.nd * (sigma0 * z + sigma1 * zdot + sigma2 * s)  # Eq. 16-17
-            rates = [zdot]
+        target, command = self.command(state, vb)
+        i = 2
+        y = z = 0.0
+        if "y" in self.model.internal_states:
+            y = state[i]
+            i += 1
+        if "z" in self.model.internal_states:
+            z = state[i]
+        cc = self.model.prepare(self.p, float(command))
+        force, ydot = self.model.force(self.p, cc, r, rd, v, self.level, y, z)
+        rates = []
+        if "y" in self.model.internal_states:
+            rates.append(ydot)
+        if "z" in self.model.internal_states:
+            rates.append(self.model.z_rate(self.p, cc, r, rd, y, z))
         if self.lag > 0:
             rates.append((target - state[-1]) / self.lag)
-        return force, rates, I
+        return self.n_dampers * force, rates, command
 
     def rhs(self, state, ub: float, vb: float) -> list:
         force, rates, _ = self.damper(state, ub, vb)

@@ -30,9 +30,9 @@ from scipy.integrate import solve_ivp
 
 from ..errors import InputError, SimulationError
 from ..models.plate import PlateSuspension
-from . import forces
-from .kernels import BOUC_WEN, PASSIVE, SKYHOOK
-from .plate import PlateResult, _base_motion, _design_row, _equilibrium, _layout
+from ..models.plate import UNIT_AXES
+from .engine import damper_model_of
+from .plate import PlateResult, base_motion, design_row, equilibrium, layout_of
 
 _J = np.array([[0.0, -1.0], [1.0, 0.0]])  # J d: d turned by +90 degrees
 
@@ -50,12 +50,16 @@ class _PlateODE:
     """Right-hand side of the plate's equations of motion."""
 
     def __init__(self, suspension: PlateSuspension, base: np.ndarray, fs: float):
-        layout = _layout(suspension)
+        layout = layout_of(suspension)
         if any(d > 0 for d in layout.delay) or np.any(layout.lag > 0):
             raise InputError("the reference simulation has no command delay or lag; set delay and command_lag to 0")
         self.layout = layout
-        self.design = _design_row(suspension)
-        self.levels = np.array([1.0 if layout.models[a] == SKYHOOK else self.design[2 * a + 1] for a in range(2)])
+        self.design = design_row(suspension)
+        # Each direction's damper model: the definition the compiled kernels read.
+        self.dampers = [damper_model_of(getattr(suspension, axis)) for axis in UNIT_AXES]
+        self.levels = np.array([self.design[2 * a + 1] if self.dampers[a].level == "command" else 1.0
+                                for a in range(2)])
+        self.switching = np.array([d.switching for d in self.dampers])
         axes = np.eye(2)
         self.sp_axes = axes[layout.sp_axis]
         self.dm_axes = axes[layout.dm_axis]
@@ -92,7 +96,7 @@ class _PlateODE:
     def commands(self, rd, v_point):
         """Each damper's command: its level (skyhook: 1) where its own law ``v_abs (v_abs - w') > 0`` holds."""
         L = self.layout
-        on = (v_point * rd > 0.0) & (L.models[L.dm_axis] != PASSIVE)
+        on = (v_point * rd > 0.0) & self.switching[L.dm_axis]
         return on * self.levels[L.dm_axis]
 
     def evaluate(self, t, state):
@@ -113,18 +117,11 @@ class _PlateODE:
         f_d = np.zeros(nd)
         for i in range(nd):
             ax = L.dm_axis[i]
-            model, p = L.models[ax], L.params[ax]
-            if model == PASSIVE:
-                f1 = forces.passive_force(self.design[2 * ax + 1], rd[i])
-            elif model == SKYHOOK:
-                f1 = forces.skyhook_force(self.design[2 * ax + 1], v_point[i], rd[i])
-            elif model == BOUC_WEN:
-                f1, ydot[i] = forces.bouc_wen_force(p, cmd[i], delta[i], rd[i], yint[i], z[i])
-                # z' of Eq. 11-12 at w = r' - y' (the compiled z update's own rate function).
-                zdot[i] = forces._bw_rate(z[i], rd[i] - ydot[i], 0.0, p[forces.BW_GAMMA], p[forces.BW_BETA],
-                                          p[forces.BW_A], p[forces.BW_N])[0]
-            else:
-                f1, zdot[i] = forces.lugre_force(p, cmd[i], rd[i], z[i])
+            model, p = self.dampers[ax], L.params[ax]
+            cc = model.prepare(p, float(cmd[i]))
+            f1, ydot[i] = model.force(p, cc, delta[i], rd[i], v_point[i], self.design[2 * ax + 1], yint[i], z[i])
+            if model.z_rate is not None:
+                zdot[i] = model.z_rate(p, cc, delta[i], rd[i], yint[i], z[i])
             f_d[i] = L.dm_share[i] * f1
         force -= f_d @ self.dm_axes
         moment -= f_d @ lever
@@ -172,10 +169,10 @@ def simulate_plate_reference(suspension: PlateSuspension, base, duration=None, *
     SimulationError
         The solver failed or exceeded its evaluation budget.
     """
-    arr, fs, t0 = _base_motion(base, start, duration)
+    arr, fs, t0 = base_motion(base, start, duration)
     ode = _PlateODE(suspension, arr, fs)
     L, nd = ode.layout, ode.nd
-    eq = _equilibrium(L, ode.design)
+    eq = equilibrium(L, ode.design)
     n = arr.shape[1]
     period = 1.0 / fs
     state0 = np.zeros(6 + 2 * nd)

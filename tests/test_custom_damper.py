@@ -1,0 +1,90 @@
+"""A damper model defined outside the package runs in every solver, like a built-in one."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from numba import njit
+
+from platform_suspension import simulate
+from platform_suspension.errors import InputError
+from platform_suspension.models import DamperModel, DamperSuspension, Passive
+from platform_suspension.models import damper_model as dm
+from platform_suspension.models.plate import PlateSuspension
+from platform_suspension.simulation import simulate_batch
+from platform_suspension.simulation.plate import simulate_plate
+from platform_suspension.simulation.reference import simulate_reference
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@njit(dm.FORCE_SIGNATURE, cache=True)
+def _bilinear_force(p, cc, r, rdot, v_abs, level, y, z):
+    return (p[0] if rdot > 0.0 else p[1]) * rdot, 0.0
+
+
+BILINEAR = DamperModel(name="bilinear", force=_bilinear_force, parameters=("c_extension", "c_compression"),
+                       parameter_units=("N s/m", "N s/m"))
+
+
+def _bilinear(k, c_ext, c_comp):
+    return DamperSuspension(BILINEAR, k=k, parameters={"c_extension": c_ext, "c_compression": c_comp})
+
+
+def test_equal_coefficients_give_the_passive_unit_bit_for_bit(record):
+    # The same physical law written twice: c (x' - u') either way.
+    base = record.axis("x")
+    custom = simulate(_bilinear(4119.7, 1108.8, 1108.8), 220.0, base, 4.0, start=10.0)
+    passive = simulate(Passive(4119.7, 1108.8), 220.0, base, 4.0, start=10.0)
+    np.testing.assert_array_equal(custom.acceleration, passive.acceleration)
+    np.testing.assert_array_equal(custom.relative_displacement, passive.relative_displacement)
+
+
+def test_on_the_plate_and_in_a_batch(record):
+    design = _bilinear(4119.7, 1500.0, 700.0)
+    plate = simulate_plate(PlateSuspension(x=design, y=design), record, 3.0, start=10.0)
+    passive = simulate_plate(PlateSuspension(x=Passive(4119.7, 1100.0), y=Passive(4119.7, 1100.0)), record, 3.0,
+                             start=10.0)
+    # Different laws, comparable motion: same order of magnitude, not the same numbers.
+    assert 0.5 < plate.metrics().total_value / passive.metrics().total_value < 2.0
+    assert plate.metrics().total_value != passive.metrics().total_value
+    single = simulate(design, 220.0, record.axis("x"), 3.0, start=10.0).metrics()
+    batch = simulate_batch(design, {"k": [4119.7, 5000.0]}, 220.0, record.axis("x"), 3.0, start=10.0)
+    assert batch.weighted_rms_acceleration[0] == single.weighted_rms_acceleration
+    assert batch.rms_relative_displacement[0] == single.rms_relative_displacement
+
+
+def test_the_scipy_reference_reads_the_same_definition(record):
+    design = _bilinear(4119.7, 1500.0, 700.0)
+    base = record.axis("x")
+    compiled = simulate(design, 220.0, base, 3.0, start=10.0).metrics()
+    reference = simulate_reference(design, 220.0, base, 3.0, start=10.0).metrics()
+    assert compiled.weighted_rms_acceleration == pytest.approx(reference.weighted_rms_acceleration, rel=2e-3)
+    assert compiled.rms_relative_displacement == pytest.approx(reference.rms_relative_displacement, rel=2e-3)
+
+
+def test_a_law_without_the_fixed_signature_is_refused_in_one_line():
+    @njit
+    def loose(p, cc, r, rdot, v_abs, level, y, z):
+        return rdot, 0.0
+
+    with pytest.raises(InputError, match="FORCE_SIGNATURE") as info:
+        DamperModel(name="loose", force=loose)
+    assert "\n" not in str(info.value)
+
+
+def test_the_example_prints_one_json_line():
+    run = subprocess.run([sys.executable, str(ROOT / "examples" / "custom_damper.py")], capture_output=True,
+                         text=True, check=True, timeout=600)
+    lines = run.stdout.strip().splitlines()
+    assert len(lines) == 1
+    out = json.loads(lines[0])
+    assert set(out["unit"]) == {"weighted_rms_acceleration_m_s2", "rms_relative_displacement_m", "window_start_s",
+                                "duration_s"}
+    assert out["unit"]["window_start_s"] == 10.0 and out["unit"]["duration_s"] == 20.0
+    assert out["batch"]["max_abs_difference"] == 0.0
+    assert 0.05 < out["unit"]["weighted_rms_acceleration_m_s2"] < 1.0
+    assert out["plate"]["a_v_m_s2"] > 0.0
