@@ -73,6 +73,7 @@ from typing import NamedTuple
 import numpy as np
 import scipy.fft as sfft
 
+from .._validate import sampling_rate
 from ..errors import InputError
 
 DEFAULT_HIGHPASS_HZ = 1.0
@@ -167,7 +168,7 @@ def integrate_acceleration(acceleration, fs, highpass_hz=DEFAULT_HIGHPASS_HZ, *,
        Comparison with time domain integration", Measurement 58, 511-519, 2014.
     """
     a = np.asarray(acceleration, dtype=float)
-    fs = float(fs)
+    fs = sampling_rate(fs)
     _check_arguments(a, fs, float(highpass_hz), float(transition_hz))
     n = a.size
     t = np.arange(n, dtype=float)
@@ -210,8 +211,7 @@ def _check_arguments(a: np.ndarray, fs: float, highpass_hz: float, transition_hz
     if not np.all(np.isfinite(a)):
         bad = int(np.flatnonzero(~np.isfinite(a))[0])
         raise InputError(f"acceleration has a NaN or inf at sample {bad}; clean or remove it")
-    if not (np.isfinite(fs) and fs > 0):
-        raise InputError(f"sampling rate must be a positive number, got {fs!r}; pass fs in samples per second")
+    sampling_rate(fs)
     if not (np.isfinite(transition_hz) and transition_hz > 0):
         raise InputError(f"transition width must be positive, got {transition_hz!r} Hz; use e.g. 0.25 Hz")
     if not (np.isfinite(highpass_hz) and 0 <= highpass_hz):

@@ -14,6 +14,7 @@ from typing import Mapping
 
 import numpy as np
 
+from .._validate import sampling_rate
 from ..errors import InputError
 from .integration import DEFAULT_HIGHPASS_HZ, integrate_acceleration
 
@@ -104,10 +105,7 @@ class Record:
     _cache: dict = field(default_factory=dict, init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
-        fs = float(self.fs)
-        if not np.isfinite(fs) or fs <= 0:
-            raise InputError(f"sampling rate must be a positive number, got {self.fs!r}; pass fs in samples per second")
-        object.__setattr__(self, "fs", fs)
+        object.__setattr__(self, "fs", sampling_rate(self.fs))
         if not self.accelerations:
             raise InputError("record has no axes; give at least one of x, y, z")
         clean: dict[str, np.ndarray] = {}

@@ -1,45 +1,34 @@
 """ISO 2631-1 evaluation: frequency weightings and the evaluation quantities built on them.
 
 ``weightings`` holds the analog weightings of ISO 2631-1 Annex A / ISO 8041-1 and applies
-them exactly to sampled records; ``metrics`` computes the weighted RMS (the basic method),
-running RMS, MTVV, VDV, crest factor, total value, the Annex C comfort class and the Annex B
-health guidance.
+them exactly to sampled records; ``quantities`` computes the weighted RMS (the basic method),
+running RMS, MTVV, VDV and crest factor; ``comfort`` the total value and the Annex C comfort
+class; ``health`` the Annex B health guidance; ``directive`` the EU 2002/44/EC daily
+exposure A(8); ``evaluation`` evaluates an axis or a whole record (offsets removed, window).
 """
 
-from .metrics import (
+from .comfort import COMFORT_BANDS, MULTIPLYING_FACTORS, comfort_class, comfort_reactions, total_value
+from .directive import (
     A8_ACTION_VALUE,
     A8_LIMIT_VALUE,
-    BASIC_METHOD_CREST_FACTOR,
-    COMFORT_BANDS,
-    DEFAULT_WEIGHTINGS,
-    HEALTH_GUIDANCE_8H,
-    HEALTH_GUIDANCE_VDV,
-    MULTIPLYING_FACTORS,
     VDV_ACTION_VALUE,
     VDV_LIMIT_VALUE,
-    AllowableExposure,
-    AxisEvaluation,
     DailyExposure,
+    daily_exposure_a8,
+)
+from .evaluation import DEFAULT_WEIGHTINGS, AxisEvaluation, RecordEvaluation, evaluate_axis, evaluate_record
+from .health import (
+    HEALTH_GUIDANCE_8H,
+    HEALTH_GUIDANCE_VDV,
+    AllowableExposure,
     HealthGuidance,
-    RecordEvaluation,
     allowable_daily_exposure,
     allowable_daily_exposure_vdv,
     caution_zone_boundaries,
-    comfort_class,
-    comfort_reactions,
-    crest_factor,
-    daily_exposure_a8,
-    evaluate_axis,
-    evaluate_record,
     health_guidance_zone,
     health_guidance_zone_vdv,
-    mtvv,
-    rms,
-    running_rms,
-    total_value,
-    vdv,
-    weighted_rms,
 )
+from .quantities import BASIC_METHOD_CREST_FACTOR, crest_factor, mtvv, rms, running_rms, vdv, weighted_rms
 from .weightings import (
     WEIGHTINGS,
     BandLimitWarning,

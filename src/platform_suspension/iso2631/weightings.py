@@ -38,6 +38,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import fft as sp_fft
 
+from .._validate import sampling_rate as _positive_rate
 from ..errors import InputError
 
 __all__ = [
@@ -379,12 +380,3 @@ def weight(signal, fs: float, name: str, axis: int = -1) -> np.ndarray:
     keep[axis] = slice(0, n)
     return y[tuple(keep)]
 
-
-def _positive_rate(fs) -> float:
-    try:
-        value = float(fs)
-    except (TypeError, ValueError):
-        raise InputError(f"sampling rate must be a number, got {fs!r}; pass fs in samples per second") from None
-    if not math.isfinite(value) or value <= 0.0:
-        raise InputError(f"sampling rate must be a positive number, got {fs!r}; pass fs in samples per second")
-    return value
