@@ -7,15 +7,19 @@ the fix.
 
 File formats
 ------------
-CSV (``.csv``, also ``.txt``)
+CSV and other text (``.csv``, also ``.txt``, ``.dat``)
     Lines starting with ``#`` are comments; ``# fs = 400`` (also ``sampling_rate``,
     ``sample_rate``; an ``Hz`` suffix is allowed) states the sampling rate and
-    ``# units = g`` the acceleration unit. The first other line is a header naming the
-    columns, separated by commas (or semicolons, tabs, spaces). A time column is called
-    ``t``, ``time``, ``time_s`` or ``time_ms`` (a ``[s]`` / ``[ms]`` tag is allowed); axis
-    columns are ``x``, ``y``, ``z``, also ``ax``, ``acc_x``, ``accel_x``, ``x_acc``, ...,
-    optionally with a unit tag: ``x [m/s^2]``, ``x (g)``. Without a time column the sampling
-    rate must be stated (comment line or the `fs` argument).
+    ``# units = g`` the acceleration unit (state them before the first data row). The first
+    other line is a header naming the columns, separated by commas (or semicolons, tabs,
+    spaces). A time column is called ``t``, ``time``, ``time_s`` or ``time_ms`` (a ``[s]`` /
+    ``[ms]`` tag is allowed); axis columns are ``x``, ``y``, ``z``, also ``ax``, ``acc_x``,
+    ``accel_x``, ``x_acc``, ..., optionally with a unit tag: ``x [m/s^2]``, ``x (g)``. A file
+    of numbers only (no header) is read when its columns are named with the `columns`
+    argument, e.g. ``"x,y,z"``. Without a time column the sampling rate must be stated
+    (comment line or the `fs` argument). The numeric body is read at the speed of
+    :func:`numpy.loadtxt`; only a file that fails that fast read is checked row by row, to
+    name the line and column of its first problem.
 MATLAB ``.mat`` (version 5 to 7.2, read with :func:`scipy.io.loadmat`)
     Variables named like the CSV columns (``x``, ``y``, ``z``, ``t`` ...) plus optional
     scalar ``fs`` and string ``units``; or a single N x 3 (x, y, z) or N x 4 (t, x, y, z)
@@ -44,6 +48,7 @@ from __future__ import annotations
 
 import os
 import re
+import warnings
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -55,7 +60,7 @@ from .record import AXES, Record
 STANDARD_GRAVITY = 9.80665
 """Standard acceleration of gravity g_n [m/s^2] (exact, by definition)."""
 
-FORMATS = {".csv": "csv", ".txt": "csv", ".mat": "mat", ".npz": "npz", ".npy": "npy"}
+FORMATS = {".csv": "csv", ".txt": "csv", ".dat": "csv", ".mat": "mat", ".npz": "npz", ".npy": "npy"}
 """File extension -> format name."""
 
 _UNIFORM_RTOL = 1e-6  # of the time step
@@ -78,7 +83,7 @@ _AXIS_PATTERNS = (
 _TAG = re.compile(r"^(.*?)\s*[\[(]\s*([^\])]*?)\s*[\])]\s*$")
 
 
-def load(path, fs: float | None = None, *, units: str | None = None,
+def load(path, fs: float | None = None, *, units: str | None = None, columns=None,
          min_duration_s: float | None = None) -> Record:
     """Load a triaxial (or fewer axes) acceleration record from a file.
 
@@ -93,6 +98,10 @@ def load(path, fs: float | None = None, *, units: str | None = None,
     units : {"m/s^2", "g", "mg", "mm/s^2", "cm/s^2"}, optional
         Unit of every acceleration column whose name carries no unit tag (default m/s^2).
         Values are converted to m/s^2.
+    columns : str or sequence of str, optional
+        Names of the columns of a header-less text file, in file order, e.g. ``"x,y,z"``
+        (then `fs` is needed) or ``"t,x,y,z"`` (:func:`parse_columns`). A header-less file
+        without `columns` is an error that says so.
     min_duration_s : float, optional
         Shortest acceptable record [s]; a shorter one is an error.
 
@@ -122,12 +131,20 @@ def load(path, fs: float | None = None, *, units: str | None = None,
         raise InputError(f"file {str(p)!r} does not exist; check the path")
     if not p.is_file():
         raise InputError(f"{str(p)!r} is not a file; give the path of a record file")
+    if columns is not None and fmt != "csv":
+        raise InputError(
+            f"columns apply to header-less text files (.csv, .txt, .dat); {p.suffix} files name their "
+            f"own columns: drop columns (--columns)"
+        )
     if units is not None:
         _accel_factor(units, where="the units argument")
     if fs is not None:
         fs = _positive_rate(fs, "the fs argument")
 
-    table = {"csv": _read_csv, "mat": _read_mat, "npz": _read_npz, "npy": _read_npy}[fmt](p)
+    if fmt == "csv":
+        table = _read_csv(p, columns)
+    else:
+        table = {"mat": _read_mat, "npz": _read_npz, "npy": _read_npy}[fmt](p)
     record = _assemble(table, p, fmt, fs, units)
     if min_duration_s is not None and record.duration_s < min_duration_s:
         raise InputError(
@@ -337,9 +354,174 @@ def _unknown_column(label: str, where: str) -> InputError:
 # ---------------------------------------------------------------------------------- CSV
 
 _COMMENT_KV = re.compile(r"^#\s*([A-Za-z_][\w ]*?)\s*[=:]\s*(.*?)\s*$")
+_FAST_CHUNK_ROWS = 1 << 18  # rows per block when analysing printed time stamps
 
 
-def _read_csv(path: Path) -> _Table:
+@dataclass
+class _CsvLayout:
+    """What the lines before the numbers say: stated rate and units, columns, delimiter."""
+
+    fs: float | None
+    units: str | None
+    labels: list
+    kinds: list
+    delimiter: str | None
+    data_line: int  # line number (1-based) from which data rows may start
+    first_data: tuple | None = None  # (line number, text) of a header-less first data row
+
+
+def _read_csv(path: Path, columns=None) -> _Table:
+    """Read a text record: a fast vectorised read, the precise row checker when it fails.
+
+    The fast path parses the numeric body with :func:`numpy.loadtxt`; if it fails for any
+    reason (a non-numeric cell, a short row, bad bytes), the file is read again row by row to
+    name the line and column of the first problem.
+    """
+    layout = _csv_layout(path, columns)
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # "input contained no data": reported below
+            data = np.loadtxt(path, delimiter=layout.delimiter, comments="#", skiprows=layout.data_line - 1,
+                              ndmin=2, dtype=float, encoding="utf-8-sig")
+    except (ValueError, UnicodeDecodeError, OSError):
+        data = None
+    if data is None or data.shape[0] == 0 or data.shape[1] != len(layout.labels):
+        return _read_csv_rows(path, layout)
+
+    time_col = next((j for j, k in enumerate(layout.kinds) if k[0] == "time"), None)
+    line_cache: list = []
+
+    def locate(label, i):
+        if not line_cache:
+            line_cache.append(_data_line_numbers(path, layout.data_line))
+        return f"line {line_cache[0][i]}, column {label!r}"
+
+    table = _Table(axes={}, fs=layout.fs, units=layout.units, locate=locate)
+    for j, (label, kind) in enumerate(zip(layout.labels, layout.kinds)):
+        column = np.ascontiguousarray(data[:, j])
+        if kind[0] == "time":
+            tokens = np.loadtxt(path, delimiter=layout.delimiter, comments="#", skiprows=layout.data_line - 1,
+                                usecols=time_col, dtype="S40", encoding="utf-8-sig", ndmin=1)
+            table.time = column * kind[1]
+            table.time_label = label
+            table.time_allowance = 0.5 * _printed_resolution(tokens, column) * kind[1]
+        else:
+            table.axes[kind[1]] = (column, kind[2], label)
+    return table
+
+
+def _csv_layout(path: Path, columns) -> _CsvLayout:
+    """Comment lines, header (or the `columns` given for a header-less file) and delimiter."""
+    fs_file = units_file = None
+    first = None
+    try:
+        with open(path, encoding="utf-8-sig") as fh:
+            for lineno, line in enumerate(fh, start=1):
+                stripped = line.strip()
+                if not stripped:
+                    continue
+                if stripped.startswith("#"):
+                    m = _COMMENT_KV.match(stripped)
+                    if m:
+                        key = m.group(1).strip().lower().replace(" ", "_")
+                        value = m.group(2)
+                        if key in _FS_NAMES:
+                            value = re.sub(r"(?i)\s*(hz|1/s|samples/s|sps)$", "", value)
+                            fs_file = _positive_rate(value, f"line {lineno} of {path.name!r}")
+                        elif key in ("units", "unit", "acceleration_units"):
+                            _accel_factor(value, f"line {lineno} of {path.name!r}")
+                            units_file = value
+                    continue
+                first = (lineno, stripped)
+                break
+    except UnicodeDecodeError:
+        raise InputError(f"{path.name!r} is not a UTF-8 text file; export the record as CSV text") from None
+    except OSError as exc:
+        raise InputError(f"cannot read {str(path)!r} ({exc.strerror}); check the file's permissions") from None
+
+    if first is None:
+        if columns is not None:
+            raise InputError(f"{path.name!r} holds no data rows; check the file is the complete export")
+        raise InputError(f"{path.name!r} is empty (no header, no data); give a CSV with a header row like time_s,x,y,z")
+    lineno, stripped = first
+    delimiter = next((d for d in (",", ";", "\t") if d in stripped), None)
+    fields = _split(stripped, delimiter)
+    numeric = all(_is_number(f) for f in fields)
+    if columns is None:
+        if numeric:
+            raise InputError(
+                f"{path.name!r} has no header row (line {lineno} is numbers); name its columns with "
+                f"columns='x,y,z' (command line: --columns x,y,z, and --fs when there is no time column), "
+                f"or add a first line naming the columns, e.g. time_s,x,y,z"
+            )
+        labels, data_line = fields, lineno + 1
+    else:
+        labels = parse_columns(columns)
+        if not numeric:
+            raise InputError(
+                f"{path.name!r} has a header row (line {lineno}: {stripped[:40]!r}) and columns were also "
+                f"given; drop the columns (--columns) to use the header, or remove the header line"
+            )
+        data_line = lineno
+    where = repr(path.name) if columns is None else f"{path.name!r} (columns {','.join(labels)!r})"
+    kinds = []
+    for label in labels:
+        kind = _classify(label)
+        if kind is None:
+            raise _unknown_column(label, where)
+        kinds.append(kind)
+    _check_duplicates(labels, kinds, where)
+    return _CsvLayout(fs_file, units_file, labels, kinds, delimiter, data_line,
+                      first if columns is not None else None)
+
+
+def parse_columns(columns) -> list[str]:
+    """Column names of a header-less text file from ``"x,y,z"``, ``"t x y z"`` or a sequence.
+
+    Parameters
+    ----------
+    columns : str or sequence of str
+        Names in file order, separated by commas or spaces: ``t``/``time``/``time_s`` for a
+        time column [s] (``time_ms`` [ms]) and ``x``, ``y``, ``z`` (or ``ax``, ``acc_x``, ...)
+        for acceleration columns.
+
+    Returns
+    -------
+    list of str
+        The names.
+
+    Raises
+    ------
+    InputError
+        Empty, or not a string / sequence of strings.
+    """
+    if isinstance(columns, str):
+        names = [c for c in re.split(r"[,;\s]+", columns.strip()) if c]
+    else:
+        try:
+            names = [str(c).strip() for c in columns]
+        except TypeError:
+            raise InputError(f"columns must be names like 'x,y,z' or 't,x,y,z', got {columns!r}") from None
+    if not names or any(not n for n in names):
+        raise InputError(f"columns must name every column, e.g. 'x,y,z' or 't,x,y,z', got {columns!r}")
+    return names
+
+
+def _data_line_numbers(path: Path, data_line: int) -> list[int]:
+    """Line number of every data row (non-blank, non-comment line from `data_line` on)."""
+    numbers = []
+    with open(path, encoding="utf-8-sig", errors="replace") as fh:
+        for lineno, line in enumerate(fh, start=1):
+            if lineno < data_line:
+                continue
+            stripped = line.strip()
+            if stripped and not stripped.startswith("#"):
+                numbers.append(lineno)
+    return numbers
+
+
+def _read_csv_rows(path: Path, layout: _CsvLayout) -> _Table:
+    """The precise reader: every row and cell checked, the first problem named by line and column."""
     try:
         text = path.read_text(encoding="utf-8-sig")
     except UnicodeDecodeError:
@@ -347,11 +529,11 @@ def _read_csv(path: Path) -> _Table:
     except OSError as exc:
         raise InputError(f"cannot read {str(path)!r} ({exc.strerror}); check the file's permissions") from None
 
-    fs_file = units_file = None
-    header = None
+    fs_file, units_file = layout.fs, layout.units
     rows: list[tuple[int, list[str]]] = []
-    delimiter = None
     for lineno, line in enumerate(text.splitlines(), start=1):
+        if lineno < layout.data_line:
+            continue
         stripped = line.strip()
         if not stripped:
             continue
@@ -367,58 +549,39 @@ def _read_csv(path: Path) -> _Table:
                     _accel_factor(value, f"line {lineno} of {path.name!r}")
                     units_file = value
             continue
-        if header is None:
-            delimiter = next((d for d in (",", ";", "\t") if d in stripped), None)
-            header = (lineno, _split(stripped, delimiter))
-            continue
-        rows.append((lineno, _split(stripped, delimiter)))
-
-    if header is None:
-        raise InputError(f"{path.name!r} is empty (no header, no data); give a CSV with a header row like time_s,x,y,z")
-    header_line, labels = header
-    if all(_is_number(label) for label in labels):
-        raise InputError(
-            f"{path.name!r} has no header row (line {header_line} is numbers); "
-            f"add a first line naming the columns, e.g. time_s,x,y,z"
-        )
+        rows.append((lineno, _split(stripped, layout.delimiter)))
     if not rows:
         raise InputError(f"{path.name!r} has a header but no data rows; check the file is the complete export")
 
-    kinds = []
-    for label in labels:
-        kind = _classify(label)
-        if kind is None:
-            raise _unknown_column(label, repr(path.name))
-        kinds.append(kind)
-    _check_duplicates(labels, kinds, repr(path.name))
-
+    labels = layout.labels
     n_col = len(labels)
+    what = "the header has" if layout.first_data is None else "the columns name"
     data = np.empty((len(rows), n_col))
-    time_col = next((j for j, k in enumerate(kinds) if k[0] == "time"), None)
     for i, (lineno, fields) in enumerate(rows):
         if len(fields) != n_col:
             raise InputError(
-                f"{path.name!r}: line {lineno} has {len(fields)} fields but the header has {n_col}; "
-                f"fix the row or the header"
+                f"{path.name!r}: line {lineno} has {len(fields)} fields but {what} {n_col}; "
+                f"fix the row or the {'header' if layout.first_data is None else 'columns'}"
             )
         for j, cell in enumerate(fields):
             try:
                 data[i, j] = float(cell)
             except ValueError:
-                what = "an empty cell" if cell == "" else f"non-numeric value {cell!r}"
+                kind = "an empty cell" if cell == "" else f"non-numeric value {cell!r}"
                 raise InputError(
-                    f"{path.name!r}: {what} at line {lineno}, column {labels[j]!r}; "
+                    f"{path.name!r}: {kind} at line {lineno}, column {labels[j]!r}; "
                     f"every data cell must be a number"
                 ) from None
 
     line_of = [lineno for lineno, _ in rows]
     table = _Table(axes={}, fs=fs_file, units=units_file,
                    locate=lambda label, i: f"line {line_of[i]}, column {label!r}")
-    for j, (label, kind) in enumerate(zip(labels, kinds)):
+    for j, (label, kind) in enumerate(zip(labels, layout.kinds)):
         if kind[0] == "time":
             table.time = data[:, j] * kind[1]
             table.time_label = label
-            table.time_allowance = 0.5 * _printed_resolution([f[j] for _, f in rows], data[:, j]) * kind[1]
+            tokens = np.array([f[j].encode("ascii", "replace") for _, f in rows], dtype="S40")
+            table.time_allowance = 0.5 * _printed_resolution(tokens, data[:, j]) * kind[1]
         else:
             table.axes[kind[1]] = (data[:, j], kind[2], label)
     return table
@@ -436,29 +599,63 @@ def _is_number(text: str) -> bool:
     return True
 
 
-def _printed_resolution(tokens: list[str], values: np.ndarray) -> np.ndarray:
+def _printed_resolution(tokens: np.ndarray, values: np.ndarray) -> np.ndarray:
     """Spacing of the last printed digit of each number of a column printed in one format.
 
     The column's format is inferred from all its tokens: D, the most digits after the decimal
     point (fixed notation, e.g. ``%.6f``: 1e-6 everywhere), and S, the most significant
     digits (``%.9g``, which drops trailing zeros: 1e-6 at 100 s, 1e-10 at 0.05 s). A number
     v is then known to max(10^-D, 10^(floor(log10|v|) - S + 1)).
+
+    `tokens` is a bytes array (numpy ``S`` dtype) of the printed numbers; it is analysed in
+    blocks with integer array operations, so a million-row column takes a fraction of a second.
     """
-    decimals = np.empty(len(tokens))
-    significant = np.empty(len(tokens))
-    for i, token in enumerate(tokens):
-        mantissa, _, exponent = token.lower().lstrip("+-").partition("e")
-        try:
-            shift = int(exponent) if exponent else 0
-        except ValueError:
-            shift = 0
-        whole, _, fraction = mantissa.partition(".")
-        decimals[i] = len(fraction) - shift
-        significant[i] = len((whole + fraction).lstrip("0"))
-    finest_fixed = 10.0 ** -np.max(decimals)
+    max_decimals, max_significant = -np.inf, 0.0
+    for start in range(0, tokens.size, _FAST_CHUNK_ROWS):
+        d, s = _token_digits(tokens[start:start + _FAST_CHUNK_ROWS])
+        max_decimals, max_significant = max(max_decimals, d), max(max_significant, s)
+    finest_fixed = 10.0 ** -max_decimals
     magnitude = np.floor(np.log10(np.abs(values), where=values != 0, out=np.full(values.shape, -np.inf)))
-    relative = 10.0 ** (magnitude - max(np.max(significant), 1.0) + 1.0)
+    relative = 10.0 ** (magnitude - max(max_significant, 1.0) + 1.0)
     return np.maximum(finest_fixed, relative)
+
+
+def _token_digits(tokens: np.ndarray) -> tuple[float, float]:
+    """Most decimals (digits after the point, less the exponent) and most significant digits."""
+    width = tokens.dtype.itemsize
+    b = tokens.view(np.uint8).reshape(tokens.size, width)
+    col = np.arange(width)
+    length = np.count_nonzero(b, axis=1)
+    is_e = (b == ord("e")) | (b == ord("E"))
+    has_e = is_e.any(axis=1)
+    best_d, best_s = -np.inf, 0.0
+    if has_e.any():  # exponent notation: rare in time columns, done one by one
+        for token in tokens[has_e]:
+            mantissa, _, exponent = token.decode("ascii", "replace").lower().lstrip("+-").partition("e")
+            try:
+                shift = int(exponent) if exponent else 0
+            except ValueError:
+                shift = 0
+            whole, _, fraction = mantissa.partition(".")
+            best_d = max(best_d, len(fraction) - shift)
+            best_s = max(best_s, len((whole + fraction).lstrip("0")))
+        keep = ~has_e
+        b, length = b[keep], length[keep]
+    if b.shape[0] == 0:
+        return best_d, best_s
+    is_sign = (b == ord("+")) | (b == ord("-"))
+    lead = np.argmin(is_sign, axis=1)  # leading signs stripped
+    is_dot = b == ord(".")
+    has_dot = is_dot.any(axis=1)
+    dot = np.where(has_dot, np.argmax(is_dot, axis=1), length)
+    decimals = np.where(has_dot, length - dot - 1, 0)
+    inside = (col >= lead[:, None]) & (col < length[:, None])
+    significant_char = inside & (b != ord("0")) & ~((col == dot[:, None]) & has_dot[:, None])
+    any_sig = significant_char.any(axis=1)
+    first = np.where(any_sig, np.argmax(significant_char, axis=1), length)
+    zeros = (first - lead) - (has_dot & (dot < first))
+    significant = (length - lead - has_dot) - zeros
+    return max(best_d, float(decimals.max())), max(best_s, float(significant.max()))
 
 
 def _check_duplicates(labels, kinds, where: str) -> None:
