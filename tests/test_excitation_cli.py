@@ -66,7 +66,7 @@ def test_info_without_record_describes_the_embedded_default(capsys):
 
 @pytest.mark.parametrize("argv, fragment", [
     (["excitation", "info", "missing.csv"], "does not exist"),
-    (["excitation", "info", "--fs", "100"], "apply to a record file"),
+    (["excitation", "info", "--fs", "100"], "to a record file"),
     (["excitation", "export", "out.txt"], "must end in .csv"),
     (["excitation", "export", "no/such/folder/out.csv"], "does not exist"),
     (["excitation", "export", "out.csv", "--fs", "-5"], "--fs must be a positive"),

@@ -2,49 +2,73 @@
 
 from __future__ import annotations
 
-import math
 import warnings
 from pathlib import Path
 
 import click
 
 from ..errors import InputError
+from .options import check_window_options, load_record_from_options, record_options, window_options
+
+#: Files `evaluate --out DIR` writes.
+OUT_FILES = {"json": "evaluation.json", "psd": "psd.png", "running_rms": "running_rms.png"}
 
 
 @click.command(name="evaluate")
 @click.argument("record", required=False, type=click.Path(dir_okay=False, path_type=Path))
-@click.option("--fs", type=float, default=None, metavar="FS",
-              help="Sampling rate [samples/s] of a record file that has no time column.")
+@record_options
+@window_options
 @click.option("--json", "json_path", type=click.Path(dir_okay=False, path_type=Path), default=None,
               metavar="FILE", help="Also write the evaluation to FILE as JSON.")
-def evaluate(record: Path | None, fs: float | None, json_path: Path | None) -> None:
+@click.option("--out", "out_dir", type=click.Path(file_okay=False, path_type=Path), default=None,
+              metavar="DIR", help="Write the evaluation (evaluation.json) and pictures of the record "
+                                  "(psd.png, running_rms.png) into the folder DIR, replaced as a whole.")
+def evaluate(record: Path | None, fs: float | None, units: str | None, columns: str | None,
+             start: float, duration: float | None, json_path: Path | None, out_dir: Path | None) -> None:
     """ISO 2631-1 evaluation of RECORD (default: the embedded excavator-cabin record).
 
     Per axis: weighted RMS a_w (Wd for x and y, Wk for z), MTVV, VDV and crest factor of the
-    raw acceleration; then the vibration total value a_v (comfort factors k = 1) and its
-    comfort class (ISO 2631-1 Annex C).
+    acceleration over the window, after removing each axis's mean (gravity, offsets) and
+    linear trend; then the vibration total value a_v (comfort factors k = 1) and its comfort
+    class (ISO 2631-1 Annex C).
     """
     from rich.console import Console
     from rich.markup import escape
 
-    from ..iso2631 import BASIC_METHOD_CREST_FACTOR, BandLimitWarning, evaluate_record
+    from .._io import check_output_dir, check_output_path
+    from ..iso2631 import BASIC_METHOD_CREST_FACTOR, evaluate_record
 
-    if json_path is not None and not json_path.resolve().parent.is_dir():
-        # Checked before the evaluation so a typo costs nothing.
-        raise InputError(f"output folder {str(json_path.parent)!r} does not exist; create it or choose another path")
-    rec, label = _load(record, fs)
+    check_window_options(start, duration)
+    # Checked before the evaluation so a typo costs nothing.
+    if json_path is not None:
+        check_output_path(json_path)
+    if out_dir is not None:
+        check_output_dir(out_dir)
+    notes: list[str] = []
     with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always", BandLimitWarning)
-        result = evaluate_record(rec)
-    notes = list(dict.fromkeys(str(w.message) for w in caught if issubclass(w.category, BandLimitWarning)))
+        warnings.simplefilter("always")
+        rec, label = load_record_from_options(record, fs, units, columns)
+        result = evaluate_record(rec, start_s=start, duration_s=duration)
+    notes += _messages(caught)
+    data = {"record": label, **result.to_dict()}
+    written = []
     if json_path is not None:
         from .._io import write_json_atomic
 
-        write_json_atomic(json_path, result.to_dict())
+        _writing(lambda: write_json_atomic(json_path, data), json_path)
+        written.append(str(json_path))
+    if out_dir is not None:
+        notes += _write_out_dir(out_dir, rec, label, result, data)
+        written.append(f"{out_dir} ({', '.join(OUT_FILES.values())})")
 
     # Text lines are soft-wrapped so that piped output keeps one line per statement.
     console = Console(highlight=False, soft_wrap=True)
-    console.print(f"[bold]{escape(label)}[/bold]: {result.fs:g} samples/s, {result.duration_s:g} s")
+    end = result.window_start_s + result.window_duration_s
+    console.print(
+        f"[bold]{escape(label)}[/bold]: {result.fs:g} samples/s, {result.duration_s:g} s; "
+        f"window {result.window_start_s:g}-{end:g} s ({result.window_duration_s:g} s); "
+        f"{result.preprocessing}"
+    )
     console.print(_axis_table(result), soft_wrap=False)
     console.print(
         f"Vibration total value a_v = {result.a_v:.4f} m/s^2 "
@@ -56,29 +80,46 @@ def evaluate(record: Path | None, fs: float | None, json_path: Path | None) -> N
                 f"note: axis {axis}: crest factor {r.crest_factor:.1f} > 9, the basic RMS method may "
                 f"underestimate the effect of the vibration; use MTVV and VDV too (ISO 2631-1 6.2.1)"
             )
-    for note in notes:
+    for note in dict.fromkeys(" ".join(n.split()) for n in notes):
         console.print(f"note: {escape(note)}")
-    if json_path is not None:
-        console.print(f"wrote {json_path}")
+    for path in written:
+        console.print(f"wrote {escape(path)}")
 
 
-def _load(record: Path | None, fs: float | None):
-    """The record to evaluate and the name to show for it."""
-    from .. import excitation
+def _writing(action, path) -> None:
+    """Run `action`; an operating-system error becomes a one-line InputError naming `path`."""
+    try:
+        action()
+    except OSError as exc:
+        raise InputError(f"cannot write {str(path)!r} ({exc.strerror or exc}); check the folder and free space") from None
 
-    if fs is not None and not (math.isfinite(fs) and fs > 0):
-        raise InputError(f"--fs must be a positive sampling rate in samples per second, got {fs:g}")
-    if record is None:
-        if fs is not None:
-            raise InputError(
-                "--fs applies to a record file without a time column; give RECORD, or drop --fs "
-                "to evaluate the embedded record at its own rate"
-            )
-        rec = excitation.excavator_cabin()
-        return rec, getattr(rec, "name", "embedded excavator-cabin record")
-    if not record.is_file():
-        raise InputError(f"record file {str(record)!r} does not exist; check the path")
-    return excitation.load(record, fs=fs), str(record)
+
+def _write_out_dir(out_dir: Path, rec, label: str, result, data) -> list[str]:
+    """Write the JSON and the record's pictures into `out_dir` atomically; return warning texts."""
+    from .._io import atomic_dir, write_json_atomic
+    from ..report.figures import save_figure
+    from ..report.records import plot_record_psd, plot_record_running_rms
+
+    start, duration = result.window_start_s, result.window_duration_s
+    weightings = {axis: r.weighting for axis, r in result.axes.items()}
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+
+        def write():
+            with atomic_dir(out_dir) as tmp:
+                write_json_atomic(tmp / OUT_FILES["json"], data)
+                save_figure(plot_record_psd(rec, start, duration, label=label, weightings=weightings),
+                            tmp / OUT_FILES["psd"])
+                save_figure(plot_record_running_rms(rec, start, duration, label=label, weightings=weightings),
+                            tmp / OUT_FILES["running_rms"])
+
+        _writing(write, out_dir)
+    return _messages(caught)
+
+
+def _messages(caught) -> list[str]:
+    """Texts of the user-facing warnings (UserWarning, RuntimeWarning) among `caught`."""
+    return [str(w.message) for w in caught if issubclass(w.category, (UserWarning, RuntimeWarning))]
 
 
 def _axis_table(result):
@@ -86,14 +127,18 @@ def _axis_table(result):
     from rich.table import Table
     from rich.text import Text
 
-    table = Table(title="ISO 2631-1 evaluation per axis", box=box.SIMPLE_HEAD, pad_edge=False)
+    end = result.window_start_s + result.window_duration_s
+    table = Table(title=f"ISO 2631-1 evaluation per axis, {result.window_start_s:g}-{end:g} s",
+                  box=box.SIMPLE_HEAD, pad_edge=False)
     table.add_column("axis", no_wrap=True)
     table.add_column("weighting", no_wrap=True)
     # Plain Text: units in square brackets would otherwise be read as console markup.
-    table.add_column(Text("a_w [m/s^2]"), justify="right", no_wrap=True)
-    table.add_column(Text("MTVV [m/s^2]"), justify="right", no_wrap=True)
-    table.add_column(Text("VDV [m/s^1.75]"), justify="right", no_wrap=True)
+    table.add_column(Text("a_w\n[m/s^2]"), justify="right", no_wrap=True)
+    table.add_column(Text("MTVV\n[m/s^2]"), justify="right", no_wrap=True)
+    table.add_column(Text("VDV\n[m/s^1.75]"), justify="right", no_wrap=True)
     table.add_column("crest factor", justify="right", no_wrap=True)
+    table.add_column(Text("mean\nremoved\n[m/s^2]"), justify="right", no_wrap=True)
     for axis, r in result.axes.items():
-        table.add_row(axis, r.weighting, f"{r.a_w:.4f}", f"{r.mtvv:.4f}", f"{r.vdv:.4f}", f"{r.crest_factor:.2f}")
+        table.add_row(axis, r.weighting, f"{r.a_w:.4f}", f"{r.mtvv:.4f}", f"{r.vdv:.4f}", f"{r.crest_factor:.2f}",
+                      f"{r.mean_removed_m_s2:.4f}")
     return table

@@ -9,6 +9,7 @@ import click
 import numpy as np
 
 from ..errors import InputError
+from .options import check_window_options, load_record_from_options, record_options, window_options
 
 _DEFAULT_SEED = 1320  # = excitation.DEFAULT_SEED (checked by the tests); literal so --help imports no model
 
@@ -38,10 +39,11 @@ def export(file: Path, seed: int, duration: float, fs: float) -> None:
         raise InputError(f"--seed must be a non-negative integer, got {seed}")
     _check_positive(duration, "--duration", "seconds")
     _check_positive(fs, "--fs", "samples per second")
+    from .._io import check_output_path
+
     if file.suffix.lower() != ".csv":
         raise InputError(f"FILE must end in .csv, got {str(file)!r}; choose a .csv name")
-    if not file.resolve().parent.is_dir():
-        raise InputError(f"output folder {str(file.parent)!r} does not exist; create it or choose another path")
+    check_output_path(file)
     record = excavator_cabin(seed, duration_s=duration, fs=fs)
     export_csv(record, file)
     click.echo(
@@ -53,15 +55,16 @@ def export(file: Path, seed: int, duration: float, fs: float) -> None:
 
 @excitation.command(name="info")
 @click.argument("record", required=False, type=click.Path(dir_okay=False, path_type=Path))
-@click.option("--fs", type=float, default=None, metavar="FS",
-              help="Sampling rate [samples/s] of a record file that has no time column.")
-@click.option("--units", default=None, metavar="UNIT",
-              help="Acceleration unit of untagged columns: m/s^2 (default) or g.")
-def info(record: Path | None, fs: float | None, units: str | None) -> None:
+@record_options
+@window_options
+def info(record: Path | None, fs: float | None, units: str | None, columns: str | None,
+         start: float, duration: float | None) -> None:
     """Sampling rate, duration and per-axis levels of RECORD (default: the embedded record).
 
-    Per axis: RMS of the acceleration as recorded, and RMS and peak of the displacement
-    obtained by double integration with the 0-1 Hz band removed (the platform's excitation).
+    Per axis, over the window (default the whole record): mean and RMS of the acceleration
+    as recorded, and RMS and peak of the displacement obtained by double integration of the
+    whole record with the 0-1 Hz band removed (the platform's excitation). Also the default
+    simulation window of the record.
     """
     from rich import box
     from rich.console import Console
@@ -69,24 +72,21 @@ def info(record: Path | None, fs: float | None, units: str | None) -> None:
     from rich.table import Table
     from rich.text import Text
 
-    from .. import excitation as ex
+    from ..excitation import default_window
 
-    if fs is not None:
-        _check_positive(fs, "--fs", "samples per second")
-    if record is None:
-        if fs is not None or units is not None:
-            raise InputError("--fs and --units apply to a record file; give RECORD or drop them")
-        rec = ex.excavator_cabin()
-        label = rec.name
-    else:
-        rec = ex.load(record, fs=fs, units=units)
-        label = str(record)
+    check_window_options(start, duration)
+    rec, label = load_record_from_options(record, fs, units, columns)
+    w_start = start
+    w_duration = rec.axis(rec.axes[0]).window(start, duration).duration_s  # checks the window
 
     console = Console(highlight=False, soft_wrap=True)
     console.print(
         f"[bold]{escape(label)}[/bold]: {rec.fs:g} samples/s, {rec.duration_s:g} s "
         f"({rec.n_samples} samples), axes {', '.join(rec.axes)}"
     )
+    d_start, d_duration = default_window(rec)
+    console.print(f"window shown: {w_start:g}-{w_start + w_duration:g} s ({w_duration:g} s); default simulation "
+                  f"window of this record: {d_start:g}-{d_start + d_duration:g} s ({d_duration:g} s)")
     if "model" in rec.metadata:
         console.print(f"synthetic model {escape(str(rec.metadata['model']))}, seed {rec.metadata.get('seed')}, "
                       f"parameters {escape(str(rec.metadata.get('status', '')))}")
@@ -98,8 +98,9 @@ def info(record: Path | None, fs: float | None, units: str | None) -> None:
     table.add_column(Text("raw peak\n[m/s^2]"), justify="right", no_wrap=True)
     table.add_column(Text("displacement\nRMS [mm]"), justify="right", no_wrap=True)
     table.add_column(Text("displacement\npeak [mm]"), justify="right", no_wrap=True)
+    table.add_column(Text("raw mean\n[m/s^2]"), justify="right", no_wrap=True)
     for axis in rec.axes:
-        motion = rec.axis(axis)
+        motion = rec.axis(axis).window(w_start, w_duration)
         raw = motion.raw_acceleration
         disp = motion.displacement
         table.add_row(
@@ -108,6 +109,7 @@ def info(record: Path | None, fs: float | None, units: str | None) -> None:
             f"{float(np.max(np.abs(raw))):.4f}",
             f"{1e3 * math.sqrt(float(np.mean(disp ** 2))):.3f}",
             f"{1e3 * float(np.max(np.abs(disp))):.3f}",
+            f"{float(np.mean(raw)):.4f}",
         )
     console.print(table, soft_wrap=False)
 

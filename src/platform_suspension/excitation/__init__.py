@@ -6,12 +6,14 @@ platform models are driven with (:func:`integrate_acceleration`, 0-1 Hz removed 
 study). Records come from files (:func:`load`: CSV, MATLAB .mat, NumPy .npz/.npy), from
 arrays (:func:`from_arrays`), or from the embedded synthetic bucket-wheel excavator cabin
 model (:func:`excavator_cabin`, parameters :class:`ExcavatorCabinParameters` read by
-:func:`load_cabin_parameters`); :func:`export_csv` writes any record in the loader's format.
+:func:`load_cabin_parameters`); :func:`export_csv` writes any record in the loader's format. :func:`default_window` gives a
+record's default simulation window and :func:`highpassed_acceleration` the floor acceleration
+after the integration's high-pass (the rigid-mount reference).
 """
 
-from .integration import IntegratedMotion, integrate_acceleration
-from .loaders import STANDARD_GRAVITY, export_csv, load
-from .record import AXES, AxisMotion, Record, from_arrays
+from .integration import EDGE_S, IntegratedMotion, integrate_acceleration
+from .loaders import STANDARD_GRAVITY, export_csv, load, parse_columns
+from .record import AXES, STUDY_WINDOW_S, AxisMotion, Record, default_window, from_arrays, highpassed_acceleration
 from .synthetic import (
     DEFAULT_SEED,
     CabinAxisParameters,
@@ -25,14 +27,19 @@ __all__ = [
     "AxisMotion",
     "CabinAxisParameters",
     "DEFAULT_SEED",
+    "EDGE_S",
     "ExcavatorCabinParameters",
     "IntegratedMotion",
     "Record",
     "STANDARD_GRAVITY",
+    "STUDY_WINDOW_S",
+    "default_window",
     "excavator_cabin",
     "export_csv",
     "from_arrays",
+    "highpassed_acceleration",
     "integrate_acceleration",
     "load",
     "load_cabin_parameters",
+    "parse_columns",
 ]

@@ -82,6 +82,14 @@ DEFAULT_HIGHPASS_HZ = 1.0
 DEFAULT_TRANSITION_HZ = 0.25
 """Width of the raised-cosine transition above the cut-off [Hz]."""
 
+EDGE_S = 4.0
+"""Seconds at each end of a record where the integrated motion carries a visible edge error [s].
+
+For broadband content the error relative to the displacement RMS is about 9 % in the first
+second, 3 % in the next, 1 % from 2 to 4 s and below 0.2 % farther in (module docstring):
+:func:`~platform_suspension.excitation.default_window` leaves this much out at each end.
+"""
+
 # Edge forecast (step 2 of the module docstring). The model sees ~100 samples/s: fine enough
 # for the band that dominates displacement, coarse enough for a 2 s memory to be 200 taps.
 _FORECAST_RATE_HZ = 100.0

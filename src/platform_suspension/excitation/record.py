@@ -16,9 +16,14 @@ import numpy as np
 
 from .._validate import sampling_rate
 from ..errors import InputError
-from .integration import DEFAULT_HIGHPASS_HZ, integrate_acceleration
+from .integration import DEFAULT_HIGHPASS_HZ, EDGE_S, integrate_acceleration
 
 AXES = ("x", "y", "z")
+
+#: Window (start [s], duration [s]) of the embedded excavator-cabin record used by the study:
+#: T = 20 s from 10 s into the record.
+STUDY_WINDOW_S = (10.0, 20.0)
+_STUDY_MODEL = "excavator_cabin"
 
 
 @dataclass(frozen=True, eq=False)
@@ -153,24 +158,44 @@ class Record:
         """Sample times [s], starting at 0."""
         return np.arange(self.n_samples) / self.fs
 
-    def axis(self, name: str) -> AxisMotion:
-        """Acceleration, velocity and displacement of one axis, 0-``highpass_hz`` band removed.
+    def axis(self, name: str, highpass_hz: float | None = None) -> AxisMotion:
+        """Acceleration, velocity and displacement of one axis, 0-`highpass_hz` band removed.
 
-        Computed once per axis (:func:`~platform_suspension.excitation.integrate_acceleration`)
-        and cached. ``acceleration`` is the band-limited acceleration, ``raw_acceleration`` the
-        record's.
+        Parameters
+        ----------
+        name : str
+            Axis, ``"x"``, ``"y"`` or ``"z"``.
+        highpass_hz : float, optional
+            Cut-off of the removed band [Hz]; default the record's ``highpass_hz`` (1 Hz,
+            the study's).
+
+        Returns
+        -------
+        AxisMotion
+            Computed once per axis and cut-off
+            (:func:`~platform_suspension.excitation.integrate_acceleration`) and cached.
+            ``acceleration`` is the band-limited acceleration, ``raw_acceleration`` the
+            record's.
         """
         if name not in self.accelerations:
             raise InputError(
                 f"record {self.name!r} has no axis {name!r}; it has {', '.join(self.axes)}"
             )
-        if name not in self._cache:
+        hz = self.highpass_hz if highpass_hz is None else float(highpass_hz)
+        if not (np.isfinite(hz) and hz >= 0):
+            raise InputError(f"high-pass frequency must be >= 0 Hz, got {highpass_hz!r}; use e.g. 1 Hz")
+        key = name if hz == self.highpass_hz else (name, hz)
+        if key not in self._cache:
             raw = self.accelerations[name]
-            acc, vel, disp = integrate_acceleration(raw, self.fs, highpass_hz=self.highpass_hz)
+            acc, vel, disp = integrate_acceleration(raw, self.fs, highpass_hz=hz)
             for arr in (acc, vel, disp):
                 arr.setflags(write=False)
-            self._cache[name] = AxisMotion(name, self.fs, acc, vel, disp, raw, self.highpass_hz)
-        return self._cache[name]
+            self._cache[key] = AxisMotion(name, self.fs, acc, vel, disp, raw, hz)
+        return self._cache[key]
+
+    def default_window(self) -> tuple[float, float]:
+        """A sensible default simulation / evaluation window: see :func:`default_window`."""
+        return default_window(self)
 
     def window(self, start_s: float = 0.0, duration_s: float | None = None) -> "Record":
         """A new record holding the samples from `start_s` for `duration_s` seconds.
@@ -225,6 +250,68 @@ def _window_indices(fs: float, n: int, start_s: float, duration_s: float | None)
             f"use a shorter duration or a longer record"
         )
     return i0, i1
+
+
+def default_window(record: Record) -> tuple[float, float]:
+    """Default window (start [s], duration [s]) for simulating or evaluating a record.
+
+    The embedded excavator-cabin record (:func:`~platform_suspension.excitation.excavator_cabin`,
+    162 s or longer) gets the study's window, 20 s from 10 s in (:data:`STUDY_WINDOW_S`). Any
+    other record gets all of itself less :data:`~platform_suspension.excitation.integration.EDGE_S`
+    (4 s) at each end, where the integrated displacement carries the edge error of a finite
+    record; a record shorter than 3 x 8 s is used whole (its edges then weigh in: use a
+    longer record where that matters).
+
+    Parameters
+    ----------
+    record : Record
+        The record.
+
+    Returns
+    -------
+    tuple of float
+        ``(start_s, duration_s)`` [s], on the sample grid.
+    """
+    total = record.n_samples / record.fs
+    start, duration = STUDY_WINDOW_S
+    if record.metadata.get("model") == _STUDY_MODEL and start + duration <= total:
+        return start, duration
+    if total >= 3.0 * 2.0 * EDGE_S:
+        edge = round(EDGE_S * record.fs)
+        return edge / record.fs, (record.n_samples - 2 * edge) / record.fs
+    return 0.0, total
+
+
+def highpassed_acceleration(record: Record, axis: str, highpass_hz: float | None = None,
+                            start_s: float = 0.0, duration_s: float | None = None) -> np.ndarray:
+    """Floor acceleration of one axis after the integration's high-pass, over a window.
+
+    This is the acceleration whose double integral is the displacement the platform models
+    are driven with (:meth:`Record.axis`), so the floor's weighted RMS computed from it over
+    the simulation window is the rigid-mount reference of a suspension evaluated there. With
+    the raw acceleration over the same window (``record.accelerations[axis]``), a caller can
+    also tell how much of the floor's weighted vibration the high-pass removed, e.g.
+    ``1 - (a_w,highpassed / a_w,raw)^2``.
+
+    Parameters
+    ----------
+    record : Record
+        The record.
+    axis : str
+        ``"x"``, ``"y"`` or ``"z"``.
+    highpass_hz : float, optional
+        Cut-off of the removed band [Hz]; default the record's (1 Hz).
+    start_s : float, default 0
+        Window start [s].
+    duration_s : float, optional
+        Window length [s]; default to the end of the record.
+
+    Returns
+    -------
+    numpy.ndarray
+        Band-limited acceleration [m/s^2] over the window (read-only).
+    """
+    return record.axis(axis, highpass_hz).window(start_s, duration_s).acceleration
 
 
 def from_arrays(fs: float, x=None, y=None, z=None, *, name: str = "arrays",

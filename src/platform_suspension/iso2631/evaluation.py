@@ -295,13 +295,15 @@ class RecordEvaluation:
         return "nothing removed before weighting"
 
     def to_dict(self) -> dict:
-        """Plain data: fs, duration_s, window_start_s, window_duration_s, detrend, axes, a_v, comfort."""
+        """Plain data: fs, duration_s, window_start_s, window_duration_s, detrend, preprocessing, axes,
+        a_v, comfort."""
         return {
             "fs": self.fs,
             "duration_s": self.duration_s,
             "window_start_s": self.window_start_s,
             "window_duration_s": self.window_duration_s,
             "detrend": self.detrend,
+            "preprocessing": self.preprocessing,
             "axes": {name: result.to_dict() for name, result in self.axes.items()},
             "a_v": self.a_v,
             "comfort": self.comfort,
