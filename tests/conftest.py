@@ -1,0 +1,53 @@
+"""Shared fixtures."""
+
+import numpy as np
+import pytest
+
+# ----------------------------------------------------------------------------- measured records
+# Realistic stand-ins for users' floor-vibration records (trams, loaders, excavators): gravity on
+# z, sensor offsets and a slow drift on x and y, a narrow-band line near 2.4 Hz over broadband
+# content, and a quiet stretch (the vehicle at a stop). Deterministic.
+
+
+def _measured_arrays(fs=500.0, duration_s=120.0, seed=2631, gravity=9.81, quiet_s=(60.0, 75.0), level=1.0):
+    from scipy.signal import butter, sosfiltfilt
+
+    rng = np.random.default_rng(seed)
+    n = int(round(duration_s * fs))
+    t = np.arange(n) / fs
+    sos = butter(4, [0.8, 60.0], btype="bandpass", fs=fs, output="sos")
+    envelope = np.ones(n)
+    if quiet_s is not None:
+        q0, q1 = quiet_s
+        envelope[(t >= q0) & (t < q1)] = 0.03
+    out = {}
+    for k, (axis, offset, drift, line) in enumerate((("x", 0.31, 0.002, 0.35), ("y", -0.18, -0.0015, 0.25),
+                                                      ("z", gravity, 0.0, 0.15))):
+        f_line = 2.4 + 0.02 * k
+        phase = rng.uniform(0, 2 * np.pi, 5)
+        narrow = sum(np.sin(2 * np.pi * (f_line + 0.01 * (j - 2)) * t + phase[j]) for j in range(5)) / np.sqrt(2.5)
+        broadband = sosfiltfilt(sos, rng.normal(size=n))
+        broadband *= 0.3 / np.std(broadband)
+        out[axis] = offset + drift * t + level * envelope * (line * narrow + broadband)
+    return t, out
+
+
+@pytest.fixture
+def measured_arrays():
+    """Factory: (t, {"x", "y", "z": acceleration [m/s^2]}) of a realistic measured record."""
+    return _measured_arrays
+
+
+@pytest.fixture
+def write_headerless(tmp_path):
+    """Factory: write columns to a header-less text file, `sep`-separated; return the path."""
+
+    def write(columns, name="record.txt", sep=" ", fmt="%.6f"):
+        path = tmp_path / name
+        np.savetxt(path, np.column_stack(columns), fmt=fmt, delimiter=sep)
+        return path
+
+    return write
+
+
+# ----------------------------------------------------------------------------- end of measured records
