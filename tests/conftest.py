@@ -15,7 +15,7 @@ def _measured_arrays(fs=500.0, duration_s=120.0, seed=2631, gravity=9.81, quiet_
     rng = np.random.default_rng(seed)
     n = int(round(duration_s * fs))
     t = np.arange(n) / fs
-    sos = butter(4, [0.8, 60.0], btype="bandpass", fs=fs, output="sos")
+    sos = butter(4, [0.8, min(60.0, 0.4 * fs)], btype="bandpass", fs=fs, output="sos")
     envelope = np.ones(n)
     if quiet_s is not None:
         q0, q1 = quiet_s
