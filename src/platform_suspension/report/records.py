@@ -212,8 +212,10 @@ def plot_record_psd(record, start_s: float = 0.0, duration_s: float | None = Non
         ax.loglog(f, np.maximum(p, np.finfo(float).tiny), lw=0.8, color="tab:blue")
         peak = s.peak_hz
         ax.axvline(peak, color="tab:red", lw=0.6, ls="--")
-        ax.annotate(f"{peak:.3f} Hz", (peak, float(np.max(p[f >= 0.5]))), xytext=(4, -10),
+        top = float(np.max(p[f >= 0.5]))
+        ax.annotate(f"peak {peak:.2f} Hz", (peak, top), xytext=(4, -10),
                     textcoords="offset points", color="tab:red", fontsize=8)
+        ax.set_ylim(top * 1e-6, top * 3.0)
         ax.set_xlim(0.3, min(100.0, record.fs / 2))
         ax.set_ylabel(f"PSD {axis} [(m/s$^2$)$^2$/Hz]")
         twin = ax.twinx()
