@@ -145,3 +145,23 @@ def test_axis_highpass_choice_and_highpassed_acceleration(measured_arrays):
     assert 0.0 <= share < 0.5
     with pytest.raises(InputError, match="high-pass"):
         rec.axis("x", highpass_hz=-1.0)
+
+
+def _reference_digits(tokens):
+    decimals, significant = [], []
+    for token in tokens:
+        mantissa, _, exponent = token.lower().lstrip("+-").partition("e")
+        shift = int(exponent) if exponent else 0
+        whole, _, fraction = mantissa.partition(".")
+        decimals.append(len(fraction) - shift)
+        significant.append(len((whole + fraction).lstrip("0")))
+    return max(decimals), max(significant)
+
+
+@pytest.mark.parametrize("fmt", ["%.6f", "%.9g", "%.3f", "%g", "%.12g", "%d"])
+def test_token_digits_match_the_scalar_definition(fmt):
+    rng = np.random.default_rng(7)
+    values = np.concatenate([rng.uniform(-50, 3600, 500), [0.0, 0.5, -0.0025, 100.0, 1e-5]])
+    tokens = [fmt % v for v in values]
+    got = loaders._token_digits(np.array([t.encode() for t in tokens], dtype="S40"))
+    assert got == _reference_digits(tokens)

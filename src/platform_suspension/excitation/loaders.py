@@ -621,14 +621,15 @@ def _printed_resolution(tokens: np.ndarray, values: np.ndarray) -> np.ndarray:
 
 
 def _token_digits(tokens: np.ndarray) -> tuple[float, float]:
-    """Most decimals (digits after the point, less the exponent) and most significant digits."""
-    width = tokens.dtype.itemsize
-    b = tokens.view(np.uint8).reshape(tokens.size, width)
-    col = np.arange(width)
-    length = np.count_nonzero(b, axis=1)
-    is_e = (b == ord("e")) | (b == ord("E"))
-    has_e = is_e.any(axis=1)
+    """Most decimals (digits after the point, less the exponent) and most significant digits.
+
+    Same counts as ``len(fraction) - exponent`` and ``len((whole + fraction).lstrip("0"))`` of
+    each token's mantissa after stripping its sign; computed with one pass per character
+    position over all tokens (positions are few, tokens many).
+    """
     best_d, best_s = -np.inf, 0.0
+    length = np.strings.str_len(tokens)
+    has_e = (np.strings.find(tokens, b"e") >= 0) | (np.strings.find(tokens, b"E") >= 0)
     if has_e.any():  # exponent notation: rare in time columns, done one by one
         for token in tokens[has_e]:
             mantissa, _, exponent = token.decode("ascii", "replace").lower().lstrip("+-").partition("e")
@@ -639,20 +640,27 @@ def _token_digits(tokens: np.ndarray) -> tuple[float, float]:
             whole, _, fraction = mantissa.partition(".")
             best_d = max(best_d, len(fraction) - shift)
             best_s = max(best_s, len((whole + fraction).lstrip("0")))
-        keep = ~has_e
-        b, length = b[keep], length[keep]
-    if b.shape[0] == 0:
+        tokens, length = tokens[~has_e], length[~has_e]
+    if tokens.size == 0:
         return best_d, best_s
-    is_sign = (b == ord("+")) | (b == ord("-"))
-    lead = np.argmin(is_sign, axis=1)  # leading signs stripped
-    is_dot = b == ord(".")
-    has_dot = is_dot.any(axis=1)
-    dot = np.where(has_dot, np.argmax(is_dot, axis=1), length)
+    width = max(int(length.max()), 1)
+    chars = np.ascontiguousarray(tokens.view(np.uint8).reshape(tokens.size, tokens.dtype.itemsize)[:, :width].T)
+    # chars[j] holds the j-th character of every token (0 past its end)
+    lead = ((chars[0] == ord("+")) | (chars[0] == ord("-"))).astype(np.int64)  # a leading sign is stripped
+    dot = length.astype(np.int64)
+    for j in range(width - 1, -1, -1):  # first "." of each token
+        np.copyto(dot, j, where=chars[j] == ord("."))
+    has_dot = dot < length
     decimals = np.where(has_dot, length - dot - 1, 0)
-    inside = (col >= lead[:, None]) & (col < length[:, None])
-    significant_char = inside & (b != ord("0")) & ~((col == dot[:, None]) & has_dot[:, None])
-    any_sig = significant_char.any(axis=1)
-    first = np.where(any_sig, np.argmax(significant_char, axis=1), length)
+    # Significant digits: the digit count less the leading zeros. Digits that precede the first
+    # non-zero digit (skipping the point) are leading zeros.
+    first = length.astype(np.int64)
+    for j in range(width - 1, -1, -1):
+        c = chars[j]
+        significant_char = (c != ord("0")) & (c != ord(".")) & (c != 0)
+        if j == 0:
+            significant_char &= lead == 0
+        np.copyto(first, j, where=significant_char)
     zeros = (first - lead) - (has_dot & (dot < first))
     significant = (length - lead - has_dot) - zeros
     return max(best_d, float(decimals.max())), max(best_s, float(significant.max()))

@@ -17,7 +17,6 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from scipy.signal import lfilter
 
 from .._validate import finite_samples, sampling_rate
 from ..errors import InputError
@@ -128,6 +127,8 @@ def running_rms(a_w_signal, fs: float, integration_time: float = 1.0, method: st
         # Cumulative sums can cancel to a tiny negative value.
         np.maximum(mean_power, 0.0, out=mean_power)
     elif method == "exponential":
+        from scipy.signal import lfilter  # scipy.signal takes most of a second to import: only when used
+
         alpha = math.exp(-1.0 / (tau * fs))
         mean_power = lfilter([1.0 - alpha], [1.0, -alpha], power, axis=-1)
     else:
