@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import warnings
 from pathlib import Path
 
 import click
@@ -75,9 +76,13 @@ def info(record: Path | None, fs: float | None, units: str | None, columns: str 
     from ..excitation import default_window
 
     check_window_options(start, duration)
-    rec, label = load_record_from_options(record, fs, units, columns)
-    w_start = start
-    w_duration = rec.axis(rec.axes[0]).window(start, duration).duration_s  # checks the window
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        rec, label = load_record_from_options(record, fs, units, columns)
+        w_start = start
+        w_duration = rec.axis(rec.axes[0]).window(start, duration).duration_s  # checks the window
+        motions = {axis: rec.axis(axis).window(w_start, w_duration) for axis in rec.axes}
+    notes = [str(w.message) for w in caught if issubclass(w.category, (UserWarning, RuntimeWarning))]
 
     console = Console(highlight=False, soft_wrap=True)
     console.print(
@@ -100,7 +105,7 @@ def info(record: Path | None, fs: float | None, units: str | None, columns: str 
     table.add_column(Text("displacement\npeak [mm]"), justify="right", no_wrap=True)
     table.add_column(Text("raw mean\n[m/s^2]"), justify="right", no_wrap=True)
     for axis in rec.axes:
-        motion = rec.axis(axis).window(w_start, w_duration)
+        motion = motions[axis]
         raw = motion.raw_acceleration
         disp = motion.displacement
         table.add_row(
@@ -112,6 +117,8 @@ def info(record: Path | None, fs: float | None, units: str | None, columns: str 
             f"{float(np.mean(raw)):.4f}",
         )
     console.print(table, soft_wrap=False)
+    for note in dict.fromkeys(" ".join(n.split()) for n in notes):
+        console.print(f"note: {escape(note)}")
 
 
 def _check_positive(value: float, option: str, unit: str) -> None:
