@@ -30,7 +30,12 @@ import resource, sys, time
 t = time.perf_counter()
 {body}
 elapsed = time.perf_counter() - t
-print(elapsed, resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)
+try:  # this program's own high-water mark (ru_maxrss can carry over the parent's through exec)
+    with open("/proc/self/status") as fh:
+        peak_kb = next(int(line.split()[1]) for line in fh if line.startswith("VmHWM:"))
+except (OSError, StopIteration):
+    peak_kb = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+print(elapsed, peak_kb)
 """
 
 
