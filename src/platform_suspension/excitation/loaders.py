@@ -653,3 +653,51 @@ def export_csv(record: Record, path) -> Path:
 
 def _one_line(text: str) -> str:
     return " ".join(str(text).split())
+
+
+# ------------------------------------------------------------ helpers shared with other readers
+# Public names of the pieces of the CSV reader that other readers of sampled text data (e.g.
+# :mod:`platform_suspension.identification.test_data`) reuse.
+
+#: A column label with a unit tag in brackets or parentheses: ``"force [kN]"``, ``"x (g)"``;
+#: groups (label, tag).
+UNIT_TAG = _TAG
+#: A ``# key = value`` (or ``# key: value``) comment line; groups (key, value).
+COMMENT_KEY_VALUE = _COMMENT_KV
+
+
+def split_fields(line: str, delimiter: str | None) -> list[str]:
+    """Fields of one text line, stripped (`delimiter` None: split on whitespace)."""
+    return _split(line, delimiter)
+
+
+def is_number(text: str) -> bool:
+    """True when `text` parses as a float."""
+    return _is_number(text)
+
+
+def printed_resolution(tokens: list[str], values: np.ndarray) -> np.ndarray:
+    """Spacing of the last printed digit of each number of a column (see the CSV reader)."""
+    return _printed_resolution(tokens, values)
+
+
+def rate_from_time(time: np.ndarray, allowance, name: str, locate) -> tuple[float, float]:
+    """Sampling rate from uniform, increasing time stamps, and its uncertainty [1/s].
+
+    Parameters
+    ----------
+    time : numpy.ndarray
+        Time stamps [s].
+    allowance : float or numpy.ndarray
+        Rounding allowance of each stamp [s] (half its printed resolution).
+    name : str
+        File name for messages.
+    locate : callable
+        ``locate(i)`` -> text saying where sample i is in the file (``"line 12, column 't'"``).
+
+    Raises
+    ------
+    InputError
+        Non-finite, repeated, decreasing or non-uniform time stamps.
+    """
+    return _rate_from_time(time, allowance, name, locate)

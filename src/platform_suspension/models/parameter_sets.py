@@ -6,7 +6,7 @@ status, the unit and identified range of its command, and the parameter values i
 
     name = "spencer_1997_sd1000"          # optional; defaults to the file stem
     model = "bouc-wen"                    # or "lugre"
-    status = "published"                  # "published" | "assumed" | "calibrated"
+    status = "published"                  # "published" | "assumed" | "calibrated" | "identified"
     citation = "Spencer, Dyke, Sain, Carlson (1997) ..."
     command_unit = "V"
     command_range = [0.0, 2.25]
@@ -29,6 +29,10 @@ come from the parent unless the file overrides them (a ``[parameters]`` table in
 file overrides single values), and the force scales multiply. A user adds a set by dropping a
 file into ``suspensions/data`` (it is then listed by :func:`available_parameter_sets` and can
 be named) or by passing the path of a file anywhere.
+
+An *identified* set (``status = "identified"``, written by ``platform-suspension damper
+identify``) is a stand-alone set fitted to measured damper tests; its ``[identification]``
+table records the records, the fit settings and the errors it came from.
 """
 
 from __future__ import annotations
@@ -54,8 +58,9 @@ MODEL_PARAMETERS = {
               "F0", "A_C", "B_C", "F_SA", "F_SB", "v_sA", "v_sB"),
 }
 
-#: Optional parameters (identified command dynamics): Spencer's first-order filter rate eta [1/s].
-OPTIONAL_PARAMETERS = ("eta",)
+#: Optional parameters (identified command dynamics): Spencer's first-order filter rate eta
+#: [1/s] and a pure command delay [s].
+OPTIONAL_PARAMETERS = ("eta", "delay")
 
 #: Parameters that are forces per unit of motion or command; the force-size factor scales them.
 #: Scaling all of them by f multiplies the damper force by f for any motion and keeps the
@@ -71,7 +76,7 @@ SCALED_PARAMETERS = {
               "F0", "A_C", "F_SA", "F_SB"),
 }
 
-STATUSES = ("published", "assumed", "calibrated")
+STATUSES = ("published", "assumed", "calibrated", "identified")
 
 
 @dataclass(frozen=True, repr=False)
@@ -85,7 +90,7 @@ class DamperParameterSet:
     model : str
         ``"bouc-wen"`` (modified Bouc-Wen, Spencer et al. 1997) or ``"lugre"``.
     status : str
-        ``"published"``, ``"assumed"`` or ``"calibrated"``.
+        ``"published"``, ``"assumed"``, ``"calibrated"`` or ``"identified"``.
     citation : str
         Source of the values.
     command_unit : str
@@ -103,6 +108,9 @@ class DamperParameterSet:
         Free text from the file.
     calibration : Mapping or None
         Record of the calibration that produced a calibrated set.
+    identification : Mapping or None
+        Record of the identification that produced an identified set (records, fit
+        settings, errors).
     path : str
         File the set was read from.
     """
@@ -119,6 +127,7 @@ class DamperParameterSet:
     notes: str = ""
     calibration: Mapping | None = None
     path: str = field(default="", compare=False)
+    identification: Mapping | None = field(default=None, compare=False)
 
     def __repr__(self) -> str:
         return (f"DamperParameterSet({self.name!r}, model={self.model!r}, status={self.status!r}, "
@@ -152,6 +161,11 @@ class DamperParameterSet:
         """Time constant of the set's identified first-order command filter, 1/eta [s], or None."""
         eta = self.parameters.get("eta")
         return None if eta is None else 1.0 / eta
+
+    @property
+    def command_delay(self) -> float:
+        """The set's identified pure command delay [s] (0 when it has none)."""
+        return float(self.parameters.get("delay", 0.0))
 
 
 def available_parameter_sets() -> tuple[str, ...]:
@@ -313,6 +327,10 @@ def _load(path: Path, chain: tuple[str, ...]) -> DamperParameterSet:
     if calibration is not None and not isinstance(calibration, dict):
         raise InputError(f"{where}: [calibration] must be a table; fix the set file")
 
+    identification = doc.get("identification")
+    if identification is not None and not isinstance(identification, dict):
+        raise InputError(f"{where}: [identification] must be a table; fix the set file")
+
     return DamperParameterSet(
         name=str(doc.get("name", path.stem)),
         model=model,
@@ -326,6 +344,7 @@ def _load(path: Path, chain: tuple[str, ...]) -> DamperParameterSet:
         notes=str(doc.get("notes", "")),
         calibration=MappingProxyType(dict(calibration)) if calibration is not None else None,
         path=str(path),
+        identification=MappingProxyType(dict(identification)) if identification is not None else None,
     )
 
 
@@ -355,3 +374,5 @@ def _check_physical(model: str, p: Mapping[str, float], where: str) -> None:
             need(p[key] >= 0, f"{key} must be >= 0 (coefficients must not fall with command), got {p[key]:g}")
     if "eta" in p:
         need(p["eta"] > 0, f"eta must be > 0, got {p['eta']:g}")
+    if "delay" in p:
+        need(p["delay"] >= 0, f"delay must be >= 0 s, got {p['delay']:g}")
