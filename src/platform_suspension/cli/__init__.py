@@ -19,6 +19,7 @@ _COMMANDS = {
     "excitation": (".excitation:excitation", "Inspect and export excitation records."),
     "simulate": (".simulate:simulate", "Simulate one suspension design on one axis."),
     "reproduce": (".reproduce:reproduce", "Optimise the study's cases and print its tables."),
+    "damper": (".damper:damper", "MR dampers from test data: predict, identify, sizing."),
     "calibrate": (".calibrate:calibrate", "Rerun the calibrations of the default excitation and MR dampers."),
 }
 

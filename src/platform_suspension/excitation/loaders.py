@@ -881,9 +881,15 @@ def is_number(text: str) -> bool:
     return _is_number(text)
 
 
-def printed_resolution(tokens: list[str], values: np.ndarray) -> np.ndarray:
-    """Spacing of the last printed digit of each number of a column (see the CSV reader)."""
-    return _printed_resolution(tokens, values)
+def printed_resolution(tokens, values: np.ndarray) -> np.ndarray:
+    """Spacing of the last printed digit of each number of a column (see the CSV reader).
+
+    `tokens` are the printed numbers (strings or bytes, any sequence).
+    """
+    arr = np.asarray(tokens)
+    if arr.dtype.kind == "U":
+        arr = np.char.encode(arr, "ascii")
+    return _printed_resolution(arr.astype("S"), values)
 
 
 def rate_from_time(time: np.ndarray, allowance, name: str, locate) -> tuple[float, float]:

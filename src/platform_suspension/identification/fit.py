@@ -258,7 +258,8 @@ class _Misfit:
 
 
 def _vector(model: str, p: Mapping[str, float]) -> tuple:
-    from ..simulation.forces import bouc_wen_vector, lugre_vector
+    from ..models.bouc_wen import bouc_wen_vector
+    from ..models.lugre import lugre_vector
 
     return bouc_wen_vector(p) if model == "bouc-wen" else lugre_vector(p)
 

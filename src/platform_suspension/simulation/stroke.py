@@ -23,14 +23,14 @@ The record's samples are split into ``substeps`` sub-steps; displacement, veloci
 (delayed) command are interpolated linearly between samples. Per sub-step of length h:
 
 * the filtered command is updated exactly for a command held at the sub-step's mid-point
-  value (:func:`~platform_suspension.simulation.forces.first_order_lag`);
+  value (:func:`~first_order_lag`);
 * Bouc-Wen: the stiff hysteretic variable z by backward Euler with Newton's method inside a
-  bracket (:func:`~platform_suspension.simulation.forces.bouc_wen_z_solve`, L-stable, never
+  bracket (:func:`~platform_suspension.models.bouc_wen.bouc_wen_z_solve`, L-stable, never
   leaves its envelope), at the sub-step's end kinematics, coefficients at the end command;
   the internal displacement y (a slow state, rate k0 / (c0 + c1) ~ 0.15 1/s for the
   SD-1000) by Heun's method;
 * LuGre: the bristle deflection by the exact update at the mid-point velocity and command
-  (:func:`~platform_suspension.simulation.forces.lugre_z_update_prepared`).
+  (:func:`~platform_suspension.models.lugre.lugre_z_update_prepared`).
 
 The internal states start at rest: y = x(0), z = 0, u = v(0).
 
@@ -51,21 +51,27 @@ import numpy as np
 from numba import njit
 
 from ..errors import InputError
-from .forces import (
+from ..models.bouc_wen import (
     BW_K1,
     BW_X0,
     bouc_wen_force_prepared,
     bouc_wen_prepare,
     bouc_wen_vector,
     bouc_wen_z_solve,
-    first_order_lag,
-    lugre_force_prepared,
-    lugre_prepare,
-    lugre_vector,
-    lugre_z_update_prepared,
 )
+from ..models.lugre import lugre_force_prepared, lugre_prepare, lugre_vector, lugre_z_update_prepared
 
 _NJIT = dict(cache=True, fastmath=False, nogil=True)
+
+
+@njit(**_NJIT)
+def first_order_lag(state, target, decay):
+    """Exact update of a first-order lag toward a held target over one step.
+
+    ``state' = (target - state) / tau``; with ``decay = exp(-dt / tau)`` the state after
+    ``dt`` is ``target + (state - target) decay``.
+    """
+    return target + (state - target) * decay
 
 #: Integration rate the default number of sub-steps aims at [1/s].
 DEFAULT_INTEGRATION_RATE = 20000.0
@@ -91,7 +97,7 @@ def bouc_wen_command_stroke(p, x, v, cmd, fs, substeps, eta, delay):
     Parameters
     ----------
     p : tuple of float
-        Bouc-Wen parameter vector (:func:`~platform_suspension.simulation.forces.bouc_wen_vector`).
+        Bouc-Wen parameter vector (:func:`~platform_suspension.models.bouc_wen.bouc_wen_vector`).
     x, v : numpy.ndarray
         Imposed relative displacement [m] and velocity [m/s] at the samples.
     cmd : numpy.ndarray
@@ -165,7 +171,7 @@ def lugre_command_stroke(p, x, v, cmd, fs, substeps, eta, delay):
     Parameters
     ----------
     p : tuple of float
-        LuGre parameter vector (:func:`~platform_suspension.simulation.forces.lugre_vector`).
+        LuGre parameter vector (:func:`~platform_suspension.models.lugre.lugre_vector`).
     x, v : numpy.ndarray
         Imposed relative displacement [m] (unused by the model, kept for a common signature)
         and velocity [m/s] at the samples.
