@@ -27,14 +27,12 @@ def main() -> None:
 
     from platform_suspension.simulation.plate import simulate_plate, simulate_plate_batch
     from platform_suspension.simulation.reference_plate import simulate_plate_reference
-    from platform_suspension.study.plate_3dof import load_plate_study, plate_template, reproduce_plate_3dof
-    from platform_suspension.study.reproduction import default_record
+    from platform_suspension.study import default_record, load_study, run_study
 
     t0 = time.perf_counter()
-    plate = load_plate_study()
-    d = plate.definition
+    d = load_study("plate-3dof")
     record = default_record()
-    templates = {name: plate_template(plate, name) for name in plate.suspension_names}
+    templates = {unit.suspension: d.platform.template(d, unit) for unit in d.platform.units(d)}
     for template in templates.values():  # compile (or load from the cache) every kernel once
         simulate_plate(template, record, 0.5, start=d.window_start_s)
         simulate_plate_batch(template, {k: [v] for k, v in template.design().items()}, record, 0.5,
@@ -60,7 +58,7 @@ def main() -> None:
 
     if args.reproduce:
         t = time.perf_counter()
-        result = reproduce_plate_3dof(record, seed=args.seed, progress=False, compare=False)
+        result = run_study(d, seed=args.seed, compare=False)
         dt = time.perf_counter() - t
         evaluations = sum(c.optimization.nfev for c in result.cases if c.direction == "x")
         print(f"plate reproduction (three joint optimisations): {dt:.1f} s wall, {evaluations} designs")

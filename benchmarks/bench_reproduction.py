@@ -26,24 +26,22 @@ def main() -> None:
 
     import numba
 
-    from platform_suspension.study import load_study, optimise_case, reproduce
-    from platform_suspension.study.cases import case_problem
-    from platform_suspension.study.reproduction import default_record
+    from platform_suspension.study import default_record, load_study, optimise_case, reproduce
 
     t0 = time.perf_counter()
     study = load_study()
     record = default_record()
     short = replace(study, integration_time_s=2.0)
-    for case in short.cases:  # compile (or load from the cache) every kernel once
-        problem = case_problem(short, case, record)
-        problem.objective(problem.midpoint[None, :])
+    for unit in short.platform.units(short):  # compile (or load from the cache) every kernel once
+        problem = short.platform.problem(short, unit, record)
+        problem.evaluate(problem.midpoint[None, :])
     print(f"warm-up (record, imports, kernels): {time.perf_counter() - t0:.1f} s; "
           f"{os.cpu_count()} CPUs, numba threads {numba.get_num_threads()}")
 
     total = 0.0
     for case in study.cases:
         t = time.perf_counter()
-        result = optimise_case(study, case, record, seed=args.seed, progress=False)
+        result = optimise_case(study, case.suspension, case.direction, record, seed=args.seed)
         dt = time.perf_counter() - t
         total += dt
         print(f"  {case.label:10s} {dt:6.2f} s  {result.nfev:5d} designs  {result.nit:3d} generations  "
@@ -52,7 +50,7 @@ def main() -> None:
 
     for i in range(args.repeat):
         t = time.perf_counter()
-        reproduce(seed=args.seed, progress=False)
+        reproduce(seed=args.seed, compare=False)
         dt = time.perf_counter() - t
         verdict = "within" if dt < BUDGET_S else "OVER"
         print(f"reproduce() run {i + 1}: {dt:.1f} s wall ({verdict} the {BUDGET_S:g} s budget)")

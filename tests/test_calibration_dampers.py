@@ -2,9 +2,8 @@
 
 import pytest
 
-from platform_suspension.study import load_study
-from platform_suspension.study.calibration import CALIBRATED_SETS, DAMPERS_COMMAND, PARENT_SETS, mr_improvement
-from platform_suspension.study.reproduction import default_record
+from platform_suspension.study import default_record, load_study
+from platform_suspension.study.calibration_dampers import CALIBRATED_SETS, DAMPERS_COMMAND, PARENT_SETS, mr_improvement
 from platform_suspension.models import DEFAULT_BOUC_WEN_SET, DEFAULT_LUGRE_SET, MRBoucWen, MRLuGre, load_parameter_set
 
 
@@ -27,17 +26,26 @@ def test_defaults_point_to_the_calibrated_sets_and_the_parents_stay_usable():
         assert 0 < s.force_scale < 1.5
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("direction", ["x", "y"])
 def test_stored_search_is_consistent_with_its_rule(direction):
-    """The smallest scanned scale reaching the target was taken: every smaller one fell short."""
+    """The smallest scanned scale reaching the target was taken: every smaller one fell short.
+
+    Re-derived at the largest evaluated scale below the stored one (a full MR optimisation):
+    its improvement is the stored one and falls short of the target.
+    """
     s = load_parameter_set(CALIBRATED_SETS[direction])
     cal = s.calibration
     target, tol = cal["target_improvement_percent"], cal["search_tolerance_points"]
     assert abs(cal["achieved_improvement_percent"] - target) <= tol
-    for scale, value in zip(cal["evaluated_scales"], cal["evaluated_improvements_percent"]):
-        if scale < s.force_scale:
-            assert value < target
+    below = [(scale, value) for scale, value in zip(cal["evaluated_scales"], cal["evaluated_improvements_percent"])
+             if scale < s.force_scale]
+    assert below and all(value < target for _, value in below)
     assert cal["optimisations"] == len(cal["evaluated_scales"])
+    scale, value = max(below)
+    again, _, _ = mr_improvement(load_study(), default_record(), direction, scale, seed=cal["optimiser_seed"])
+    assert again == pytest.approx(value, abs=1e-6), STALE
+    assert again < target
 
 
 @pytest.mark.parametrize("direction", ["x", "y"])
@@ -50,5 +58,5 @@ def test_stored_force_scale_gives_the_stored_improvement(direction):
     assert value == pytest.approx(cal["achieved_improvement_percent"], abs=1e-6), STALE
     assert value == pytest.approx(study.paper["mr"][direction]["improvement_percent"], abs=cal["tolerance_points"])
     assert mr.parameters["k"] == pytest.approx(cal["mr_optimum_k"], rel=1e-6), STALE
-    assert passive.weighted_rms_acceleration == pytest.approx(cal["passive_weighted_rms_acceleration_m_s2"],
+    assert passive.objectives["f_acc"] == pytest.approx(cal["passive_weighted_rms_acceleration_m_s2"],
                                                               rel=1e-6), STALE

@@ -6,11 +6,11 @@ import numpy as np
 import pytest
 
 from platform_suspension.excitation import ExcavatorCabinParameters, excavator_cabin, load_cabin_parameters
-from platform_suspension.optimization.spectral import passive_unit_spectral_metrics
+from platform_suspension.platforms.spectral import displacement_ratio_bound, passive_unit_spectral_metrics
 from platform_suspension.simulation import simulate_batch
 from platform_suspension.study import load_study
-from platform_suspension.study.calibration import (
-    EXCITATION_COMMAND, _scaled_axis, amplitude_factor, displacement_ratio_bound, excitation_shape_loss)
+from platform_suspension.study.calibration_excitation import (
+    EXCITATION_COMMAND, amplitude_factor, excitation_shape_loss, scaled_axis)
 
 STUDY = load_study()
 PARAMS = load_cabin_parameters()
@@ -21,11 +21,17 @@ BASE = ExcavatorCabinParameters.from_dict(CAL["inputs"]["base_parameters"])
 STALE = "the stored calibration does not match the code any more; rerun `platform-suspension calibrate all`"
 
 
-def test_stored_calibration_records_its_inputs():
+def test_stored_calibration_records_the_inputs_of_the_current_study():
+    """The stored inputs are those the packaged study file states today (else: recalibrate)."""
     assert PARAMS.status == "calibrated" and CAL["command"] == EXCITATION_COMMAND
     inputs = CAL["inputs"]
-    assert inputs["seed"] == 1320 and inputs["integration_time_s"] == 20.0 and inputs["weight"] == 0.9
-    assert inputs["intervals"]["x"] == {"k": [3000.0, 6000.0], "c": [200.0, 2500.0]}
+    assert inputs["seed"] == 1320
+    assert (inputs["integration_time_s"], inputs["window_start_s"], inputs["weight"], inputs["weighting"]) == (
+        STUDY.integration_time_s, STUDY.window_start_s, STUDY.weight, STUDY.weighting), STALE
+    for d in "xy":
+        assert inputs["masses_kg"][d] == STUDY.directions[d].mass_kg, STALE
+        assert inputs["intervals"][d] == {v.name: [v.lower, v.upper] for v in STUDY.case("passive", d).variables}, STALE
+        assert CAL["targets"]["passive"][d] == {k: v for k, v in STUDY.paper["passive"][d].items()}, STALE
     assert CAL["targets"]["row_tolerance_percent"] == 5.0 and CAL["targets"]["optimum_tolerance_percent"] == 10.0
     for axis in "xy":
         assert CAL["fitted"][axis]["shape_evaluations"] > 0
@@ -36,7 +42,7 @@ def test_stored_calibration_records_its_inputs():
 def test_stored_parameters_are_the_base_times_the_stored_factors():
     rebuilt = BASE
     for axis in "xy":
-        rebuilt = _scaled_axis(rebuilt, axis, CAL["fitted"][axis])
+        rebuilt = scaled_axis(rebuilt, axis, CAL["fitted"][axis])
     for axis in "xy":
         a, b = rebuilt.axes[axis], PARAMS.axes[axis]
         assert a.digging_rms == pytest.approx(b.digging_rms, rel=1e-12)
@@ -84,7 +90,7 @@ def test_no_spectrum_reaches_the_papers_displacement_to_acceleration_ratio(direc
 @pytest.mark.parametrize("direction", ["x", "y"])
 def test_amplitude_step_reruns_to_the_stored_factor(direction):
     shape = {k: CAL["fitted"][direction][k] for k in ("low_band", "high_band", "digging")}
-    g = amplitude_factor(_scaled_axis(BASE, direction, shape), direction, study=STUDY, seed=CAL["inputs"]["seed"])
+    g = amplitude_factor(scaled_axis(BASE, direction, shape), direction, study=STUDY, seed=CAL["inputs"]["seed"])
     assert g == pytest.approx(CAL["fitted"][direction]["amplitude"], rel=1e-6), STALE
 
 
@@ -102,10 +108,32 @@ def test_stored_shape_is_a_minimum_of_the_shape_loss_within_the_search_tolerance
 
 
 @pytest.mark.parametrize("direction", ["x", "y"])
-def test_optimised_passive_damping_lands_near_the_papers_and_stiffness_on_the_bound(direction):
-    """What the shape fit achieves (c within 10 %) and what it cannot (k: the soft bound wins)."""
-    opt = CAL["results"][direction]["optimiser_optimum"]
-    assert abs(opt["error_percent"]["c"]) < 10.0
-    assert opt["k"] == pytest.approx(3000.0) and opt["at_bound"] == ["k"]
+def test_passive_row_recomputed_on_the_calibrated_record_is_the_stored_one(direction, default_record):
+    """Re-derived: the passive optimisation on the stored calibrated record gives the stored optimum.
+
+    Then what the shape fit achieves (c within 10 % of the paper's) and what it cannot (k: the
+    soft bound wins) are checked on the recomputed optimum, not on the stored numbers.
+    """
+    from platform_suspension.study import optimise_case
+
+    stored = CAL["results"][direction]["optimiser_optimum"]
+    opt = optimise_case(STUDY, "passive", direction, default_record, seed=stored["seed"])
+    assert opt.parameters["k"] == pytest.approx(stored["k"], rel=1e-6), STALE
+    assert opt.parameters["c"] == pytest.approx(stored["c"], rel=1e-6), STALE
+    assert opt.nfev == stored["evaluations"], STALE
+    paper = STUDY.paper["passive"][direction]
+    assert abs(opt.parameters["c"] / paper["c"] - 1) < 0.10
+    assert opt.parameters["k"] == pytest.approx(3000.0) and opt.at_bound == ("k",)
     assert CAL["results"][direction]["digging_share_of_weighted_mean_square"] >= 0.5
     assert math.isfinite(CAL["fitted"][direction]["shape_loss"])
+
+
+@pytest.mark.slow
+def test_rerunning_the_excitation_calibration_lands_on_the_stored_factors():
+    """The whole calibration (shape fit and amplitude, about a minute of CPU), rerun."""
+    from platform_suspension.study.calibration_excitation import calibrate_excitation
+
+    cal = calibrate_excitation()
+    for axis in "xy":
+        for key in ("low_band", "high_band", "digging", "amplitude"):
+            assert cal.record["fitted"][axis][key] == pytest.approx(CAL["fitted"][axis][key], rel=1e-9), STALE

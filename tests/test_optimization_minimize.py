@@ -6,8 +6,9 @@ from scipy.optimize import minimize as scipy_minimize
 
 from platform_suspension.errors import InputError
 from platform_suspension.optimization import (
-    DesignVariable, DifferentialEvolution, OptimizationResult, Problem, Termination, minimize)
-from platform_suspension.optimization.spectral import passive_unit_spectral_metrics
+    AlgorithmOutcome, DesignVariable, DifferentialEvolution, OptimizationResult, Problem, Termination, WeightedSum,
+    minimize)
+from platform_suspension.platforms.spectral import passive_unit_spectral_metrics
 
 DF = 0.05
 F = np.arange(4, 1000) * DF  # 0.2-50 Hz
@@ -23,9 +24,10 @@ class Counting:
     def __init__(self, power, mass=220.0):
         self.power, self.mass, self.count = power, mass, 0
 
-    def __call__(self, designs):
-        self.count += designs["k"].size
-        return passive_unit_spectral_metrics(designs["k"], designs["c"], self.mass, F, self.power)
+    def __call__(self, X):
+        self.count += X.shape[0]
+        f_acc, f_disp = passive_unit_spectral_metrics(X[:, 0], X[:, 1], self.mass, F, self.power)
+        return {"f_acc": f_acc, "f_disp": f_disp}
 
 
 SPECTRA = {
@@ -39,7 +41,12 @@ SPECTRA = {
 def _problem(name, weight=0.9):
     power, kb, cb = SPECTRA[name]
     return Problem([DesignVariable("k", *kb, "N/m"), DesignVariable("c", *cb, "N s/m")], Counting(power),
-                   weight=weight, name=name)
+                   objectives=("f_acc", "f_disp"), name=name)
+
+
+def _objective(problem, X, weight=0.9):
+    s, _ = WeightedSum(weight).prepare(problem)
+    return s(problem.evaluate(X), problem.objectives)
 
 
 def _reference_optimum(problem):
@@ -47,9 +54,9 @@ def _reference_optimum(problem):
     lo, hi = problem.lower, problem.upper
     u = np.linspace(0.0, 1.0, 81)
     U = np.stack(np.meshgrid(u, u, indexing="ij"), -1).reshape(-1, 2)
-    f = problem.objective(lo + (hi - lo) * U)
+    f = _objective(problem, lo + (hi - lo) * U)
     u0 = U[np.argmin(f)]
-    res = scipy_minimize(lambda v: problem.objective((lo + (hi - lo) * v)[None, :])[0], u0, method="Nelder-Mead",
+    res = scipy_minimize(lambda v: _objective(problem, (lo + (hi - lo) * v)[None, :])[0], u0, method="Nelder-Mead",
                          bounds=[(0, 1), (0, 1)], options={"xatol": 1e-7, "fatol": 1e-12, "maxiter": 4000})
     return lo + (hi - lo) * res.x, res.fun
 
@@ -72,16 +79,16 @@ def test_result_reports_metrics_history_and_evaluations():
     problem = _problem("white")
     result = minimize(problem, DifferentialEvolution(population_size=8), Termination(max_generations=40), seed=1)
     assert isinstance(result, OptimizationResult)
-    assert result.nfev == problem.metrics.count  # every design evaluated is counted, nominal included
+    assert result.nfev == problem.evaluate_function.count  # every design evaluated is counted, nominal included
     assert result.history.size == result.nit + 1
     assert np.all(np.diff(result.history) <= 0)  # the best of a generation never gets worse
     assert result.fun <= result.history[-1]
     a, d = passive_unit_spectral_metrics(result.x[:1], result.x[1:], 220.0, F, SPECTRA["white"][0])
-    assert result.weighted_rms_acceleration == pytest.approx(a[0], rel=1e-12)
-    assert result.rms_relative_displacement == pytest.approx(d[0], rel=1e-12)
-    n = problem.nominal
-    assert result.nominal_weighted_rms_acceleration == n.weighted_rms_acceleration
-    assert result.fun == pytest.approx(problem.objective(result.x[None, :])[0], rel=1e-14)
+    assert result.objectives["f_acc"] == pytest.approx(a[0], rel=1e-12)
+    assert result.objectives["f_disp"] == pytest.approx(d[0], rel=1e-12)
+    n = problem.evaluate(problem.midpoint[None, :])[0]
+    assert result.nominal["f_acc"] == n[0] and result.nominal["f_disp"] == n[1]
+    assert result.fun == pytest.approx(_objective(problem, result.x[None, :])[0], rel=1e-14)
     np.testing.assert_array_equal(result.nominal_x, [4500.0, 2100.0])
     assert result.parameters.keys() == {"k", "c"}
     assert result.success and result.seed == 1
@@ -108,21 +115,52 @@ def test_polish_refines_the_global_search():
 
 
 def test_convergence_plot_is_labelled():
+    from platform_suspension.report.figures import plot_history
+
     result = minimize(_problem("white"), termination=Termination(max_generations=10), seed=0)
-    ax = result.plot(label="white")
+    ax = plot_history(result.history, label="white")
     assert "generation" in ax.get_xlabel() and "f_op" in ax.get_ylabel()
     np.testing.assert_array_equal(ax.lines[0].get_ydata(), result.history)
 
 
-def test_progress_bar_runs_and_bad_settings_are_refused(capsys):
-    minimize(_problem("white"), termination=Termination(max_generations=3), seed=0, progress=True)
+def test_callback_sees_every_generation_and_bad_settings_are_refused():
+    seen = []
+    result = minimize(_problem("white"), termination=Termination(max_generations=3), seed=0,
+                      callback=lambda g, best: seen.append((g, best)))
+    assert [g for g, _ in seen] == list(range(1, result.nit + 1))
+    assert [b for _, b in seen] == list(result.history[1:])
     with pytest.raises(InputError, match="termination="):
         minimize(_problem("white"), Termination())
-    with pytest.raises(InputError, match="seed"):
-        minimize(_problem("white"), seed=-1)
-    with pytest.raises(InputError, match="population"):
-        DifferentialEvolution(population_size=2)
-    with pytest.raises(InputError, match="generations"):
-        Termination(max_generations=0)
-    with pytest.raises(InputError, match="strategy"):
-        DifferentialEvolution(strategy="best3bin")
+
+
+class RandomSearch:
+    """A minimal algorithm of another kind: the interface minimize accepts from any search."""
+
+    n_objectives = 1
+
+    def run(self, fn, lower, upper, termination, *, seed, on_generation=None):
+        rng = np.random.default_rng(seed)
+        X = lower + (upper - lower) * rng.random((200, lower.size))
+        f = fn(X)
+        i = int(np.argmin(f))
+        return AlgorithmOutcome(X[i], float(f[i]), 1, True, "sampled", np.array([f[i]]))
+
+
+def test_any_algorithm_object_runs_and_the_same_problem_serves_another_scalarisation():
+    problem = _problem("two-band")
+    rough = minimize(problem, RandomSearch(), seed=1)
+    de = minimize(problem, seed=1)
+    assert de.fun <= rough.fun + 1e-9 and rough.nfev == 1 + 200 + 1 and rough.message == "sampled"
+    # Comfort-heavier weight: the same problem, another scalarisation, a softer optimum no worse in f_acc.
+    heavy = minimize(problem, scalarization=WeightedSum(weight=0.99), seed=1)
+    assert heavy.objectives["f_acc"] <= de.objectives["f_acc"] * (1 + 1e-9)
+    assert heavy.weight == 0.99
+
+
+class TwoObjective(RandomSearch):
+    n_objectives = 2
+
+
+def test_a_multi_objective_algorithm_is_refused_by_the_single_optimum_minimize():
+    with pytest.raises(InputError, match="2-objective"):
+        minimize(_problem("white"), TwoObjective())

@@ -1,4 +1,4 @@
-"""The plate variant of the study: definition, joint problem, reproduction and comparison."""
+"""The plate platform in a study: joint problem, finished result, outputs and the comparison."""
 
 import dataclasses
 import json
@@ -7,74 +7,54 @@ import numpy as np
 import pytest
 
 from platform_suspension.errors import InputError
-from platform_suspension.excitation import excavator_cabin
-from platform_suspension.optimization import DifferentialEvolution, Termination
+from platform_suspension.excitation import excavator_cabin, from_arrays
+from platform_suspension.optimization import OptimizationResult
+from platform_suspension.platforms import direction_view
 from platform_suspension.simulation.plate import simulate_plate
-from platform_suspension.study import load_study
-from platform_suspension.study.plate_3dof import (
-    compare_platforms,
-    direction_view,
-    load_plate_study,
-    plate_problem,
-    plate_study,
-    reproduce_plate_3dof,
-)
-from platform_suspension.study.reproduction import CaseResult, StudyResult, TotalValue
-
-
-def test_plate_study_takes_the_two_unit_settings_and_the_plate_mass():
-    plate, base = load_plate_study(), load_study()
-    d = plate.definition
-    assert d.variant == "plate-3dof"
-    assert (d.weight, d.integration_time_s, d.window_start_s, d.weighting) == (
-        base.weight, base.integration_time_s, base.window_start_s, base.weighting)
-    assert d.cases == base.cases  # same suspension models and intervals
-    assert {a: dr.mass_kg for a, dr in d.directions.items()} == {"x": plate.geometry.mass, "y": plate.geometry.mass}
-    assert plate.base == base
+from platform_suspension.study import CaseResult, StudyResult, TotalValue, compare_platforms, load_study, run_study
 
 
 def test_joint_problem_has_both_directions_intervals():
-    plate = load_plate_study()
-    problem = plate_problem(plate, "mr", excavator_cabin(duration_s=40.0))
+    plate = load_study("plate-3dof")
+    unit = next(u for u in plate.platform.units(plate) if u.suspension == "mr")
+    problem = plate.platform.problem(plate, unit, excavator_cabin(duration_s=40.0))
     assert problem.names == ("k_x", "command_x", "k_y", "command_y")
-    base = plate.base
-    expected = [(v.lower, v.upper) for axis in "xy" for v in base.case("mr", axis).variables]
+    assert problem.objectives == ("f_acc", "f_disp")
+    expected = [(v.lower, v.upper) for axis in "xy" for v in plate.case("mr", axis).variables]
     assert list(zip(problem.lower, problem.upper)) == expected
     assert [v.unit for v in problem.variables] == ["N/m", "V", "N/m", "A"]
 
 
-def test_joint_metrics_are_total_value_and_resultant_travel():
-    plate = load_plate_study()
-    short = plate_study(dataclasses.replace(plate.base, integration_time_s=2.0, window_start_s=1.0), plate.geometry)
+def test_joint_objectives_are_total_value_and_resultant_travel():
+    plate = dataclasses.replace(load_study("plate-3dof"), integration_time_s=2.0, window_start_s=1.0)
     record = excavator_cabin(duration_s=8.0)
-    problem = plate_problem(short, "passive", record)
-    f_acc, f_disp = problem.metrics(problem.designs(problem.midpoint))
-    template = problem.metrics.template
+    unit = plate.platform.units(plate)[0]
+    problem = plate.platform.problem(plate, unit, record)
+    F = problem.evaluate(problem.midpoint[None, :])
+    template = problem.evaluate_function.template
     m = simulate_plate(template.replace(**dict(zip(problem.names, problem.midpoint))), record, 2.0, start=1.0).metrics()
-    assert f_acc[0] == pytest.approx(np.hypot(m.weighted_rms_acceleration_x, m.weighted_rms_acceleration_y), rel=1e-14)
-    assert f_disp[0] == pytest.approx(np.hypot(m.rms_relative_displacement_x, m.rms_relative_displacement_y), rel=1e-14)
+    assert F[0, 0] == pytest.approx(np.hypot(m.weighted_rms_acceleration_x, m.weighted_rms_acceleration_y), rel=1e-14)
+    assert F[0, 1] == pytest.approx(np.hypot(m.rms_relative_displacement_x, m.rms_relative_displacement_y), rel=1e-14)
 
 
 def _case(suspension, direction, a_w, d, rotation=None):
-    from platform_suspension.study.plate_3dof import PlateCaseResult
-
-    cls, extra = (CaseResult, {}) if rotation is None else (PlateCaseResult, {"rotation_rms_rad": rotation})
-    return cls(suspension, direction, suspension, {"k": 1.0}, {}, d, a_w, 0.0, None, **extra)
+    extra = {} if rotation is None else {"rotation_rms_rad": rotation}
+    return CaseResult(suspension, direction, suspension, {"k": 1.0}, {}, d, a_w, 0.0, None, extra=extra)
 
 
 def _result(variant, values, rotation=None):
     cases = tuple(_case(s, ax, a, d, rotation) for s, per in values.items() for ax, (a, d) in per.items())
     totals = tuple(TotalValue(s, float(np.hypot(per["x"][0], per["y"][0])), "c") for s, per in values.items())
-    return StudyResult(variant, {}, 0.9, 20.0, cases, totals, 0, None, None)
+    return StudyResult(variant, variant, {}, 0.9, 20.0, cases, totals, 0, None, None)
 
 
 def test_comparison_numbers():
     two = _result("two-unit", {"passive": {"x": (0.3, 0.003), "y": (0.4, 0.004)}})
     plate = _result("plate-3dof", {"passive": {"x": (0.3, 0.006), "y": (0.3, 0.008)}}, rotation=1e-3)
     row = compare_platforms(two, plate).row("passive")
-    assert row.a_v_two_unit_m_s2 == pytest.approx(0.5)
+    assert row.a_v_m_s2[0] == pytest.approx(0.5)
     assert row.a_v_change_percent == pytest.approx(100 * (np.hypot(0.3, 0.3) / 0.5 - 1))
-    assert row.travel_two_unit_m == pytest.approx(0.005) and row.travel_plate_m == pytest.approx(0.010)
+    assert row.travel_m == pytest.approx((0.005, 0.010))
     assert row.travel_change_percent == pytest.approx(100.0)
     assert row.better == "plate-3dof" and row.rotation_rms_rad == 1e-3
     with pytest.raises(InputError, match="no suspension 'mr'"):
@@ -82,64 +62,86 @@ def test_comparison_numbers():
 
 
 def test_direction_view_splits_the_joint_optimum():
-    from platform_suspension.optimization import OptimizationResult
-
     joint = OptimizationResult(
         x=np.array([3000.0, 500.0, 4000.0, 2500.0]), fun=0.8, nfev=10, nit=2, success=True, message="",
-        variables=("k_x", "c_x", "k_y", "c_y"), units=("N/m", "N s/m", "N/m", "N s/m"),
-        lower=np.array([3000.0, 200, 3000, 200]), upper=np.array([6000.0, 2500, 6000, 2500]),
-        weighted_rms_acceleration=0.4, rms_relative_displacement=0.004,
-        nominal_x=np.array([4500.0, 1350, 4500, 1350]), nominal_weighted_rms_acceleration=0.5,
-        nominal_rms_relative_displacement=0.005, weight=0.9, history=np.array([1.0, 0.8]), seed=0, polished=False)
+        history=np.array([1.0, 0.8]), variables=("k_x", "c_x", "k_y", "c_y"),
+        units=("N/m", "N s/m", "N/m", "N s/m"), lower=np.array([3000.0, 200, 3000, 200]),
+        upper=np.array([6000.0, 2500, 6000, 2500]), objectives={"f_acc": 0.4, "f_disp": 0.004},
+        nominal_x=np.array([4500.0, 1350, 4500, 1350]), nominal={"f_acc": 0.5, "f_disp": 0.005}, weight=0.9)
     y = direction_view(joint, "y")
     assert y.parameters == {"k": 4000.0, "c": 2500.0}
     assert y.at_bound == ("c",) and direction_view(joint, "x").at_bound == ("k",)
-    assert y.fun == joint.fun and y.nfev == joint.nfev
+    assert y.fun == joint.fun and y.nfev == joint.nfev and list(y.nominal_x) == [4500.0, 1350.0]
 
 
 @pytest.fixture(scope="module")
-def small_reproduction():
-    """A reproduction with a short window and a tiny optimiser (numbers are not the study's)."""
-    plate = load_plate_study()
-    short = plate_study(dataclasses.replace(plate.base, integration_time_s=3.0, window_start_s=2.0), plate.geometry)
+def small_plate(tmp_path_factory):
+    """A plate study with a short window and a tiny optimiser (numbers are not the study's), run once."""
+    from platform_suspension.study import paper_study_file
+
+    text = paper_study_file("plate-3dof").read_text()
+    for old, new in (("integration_time_s = 20.0", "integration_time_s = 3.0"), ("window_start_s = 10.0",
+                     "window_start_s = 2.0"), ("population_size = 10", "population_size = 5"),
+                     ("max_generations = 60", "max_generations = 2"), ("polish = true", "polish = false"),
+                     ('compare_with = "two_unit.toml"', "")):
+        text = text.replace(old, new)
+    path = tmp_path_factory.mktemp("plate") / "plate.toml"
+    path.write_text(text)
     record = excavator_cabin(duration_s=10.0)
-    kw = dict(seed=3, progress=False, study=short, compare=False,
-              algorithm=DifferentialEvolution(population_size=5, polish=False),
-              termination=Termination(max_generations=2))
-    return reproduce_plate_3dof(record, **kw), (record, kw)
+    return run_study(path, record, seed=3), (path, record)
 
 
-def test_reproduction_table_and_json(small_reproduction):
-    result, _ = small_reproduction
+def test_result_table_json_and_stored_histories(small_plate):
+    result, _ = small_plate
     doc = json.loads(json.dumps(result.to_dict()))
-    assert doc["variant"] == "plate-3dof"
+    assert doc["variant"] == "plate-3dof" and "paper" not in doc
     assert [(c["suspension"], c["direction"]) for c in doc["cases"]] == [
         (s, a) for s in ("passive", "skyhook", "mr") for a in ("x", "y")]
     for name, totals in zip(("passive", "skyhook", "mr"), doc["total_values"]):
         x, y = (c for c in doc["cases"] if c["suspension"] == name)
         assert x["rotation_rms_rad"] == y["rotation_rms_rad"] > 0
+        assert set(x["nominal"]) == {"parameters", "total_value_m_s2", "rms_travel_m"}
         assert totals["a_v_m_s2"] == pytest.approx(np.hypot(x["weighted_rms_acceleration_m_s2"],
                                                             y["weighted_rms_acceleration_m_s2"]), rel=1e-12)
         plate = doc["plate"]["suspensions"][name]
         assert plate["total_value_m_s2"] == pytest.approx(totals["a_v_m_s2"], rel=1e-12)
         assert plate["rms_travel_m"] == pytest.approx(np.hypot(x["rms_relative_displacement_m"],
                                                                y["rms_relative_displacement_m"]), rel=1e-12)
-        if name != "passive":
-            p = next(c for c in doc["cases"] if c["suspension"] == "passive" and c["direction"] == "x")
-            assert x["improvement_percent"] == pytest.approx(
-                100 * (1 - x["weighted_rms_acceleration_m_s2"] / p["weighted_rms_acceleration_m_s2"]))
     assert doc["comparison"] is None
-    assert len(result.extra_tables()) == 1
+    # What the figures need is stored: the seat histories over the window and the yaw.
+    for c in result.cases:
+        assert c.history.time[0] == pytest.approx(2.0) and c.history.time.size == result.rotations[c.suspension].size
 
 
-def test_reproduction_is_deterministic(small_reproduction):
-    result, (record, kw) = small_reproduction
-    again = reproduce_plate_3dof(record, **kw)
+def test_outputs_of_a_result_without_comparison_are_written_without_simulating(small_plate, tmp_path, monkeypatch):
+    """The compare=False result writes its files (once a TypeError); the report never simulates."""
+    import platform_suspension.simulation as simulation
+    import platform_suspension.simulation.plate as plate_simulation
+    from platform_suspension.report import write_outputs
+
+    result, _ = small_plate
+
+    def forbidden(*args, **kwargs):
+        raise AssertionError("a report ran a simulation")
+
+    for module, name in ((simulation, "simulate"), (simulation, "simulate_batch"), (plate_simulation, "simulate_plate"),
+                         (plate_simulation, "simulate_plate_batch")):
+        monkeypatch.setattr(module, name, forbidden)
+    written = write_outputs(result, tmp_path)
+    names = sorted(p.name for p in written)
+    assert "comparison_plate_3dof.csv" not in names and "reproduction_plate_3dof.json" in names
+    figures = sorted(p.name for p in (tmp_path / "figures_plate_3dof").iterdir())
+    assert figures == ["convergence.png", "excitation.png", "plate_layout.png", "rotation.png",
+                       "skyhook_force_surface.png", "time_histories_x.png", "time_histories_y.png"]
+
+
+def test_run_is_deterministic(small_plate):
+    result, (path, record) = small_plate
+    again = run_study(path, record, seed=3)
     assert json.dumps(again.to_dict()) == json.dumps(result.to_dict())
 
 
-def test_reproduction_needs_x_and_y():
-    from platform_suspension.excitation import from_arrays
-
+def test_plate_needs_x_and_y(small_plate):
+    _, (path, _) = small_plate
     with pytest.raises(InputError, match="has no y axis"):
-        reproduce_plate_3dof(from_arrays(400.0, x=np.zeros(4000)), compare=False)
+        run_study(path, from_arrays(400.0, x=np.zeros(4000)))

@@ -10,7 +10,6 @@ import pytest
 from platform_suspension.cli import main
 from platform_suspension.iso2631 import comfort_class
 from platform_suspension.study import load_study
-from platform_suspension.study.definition import study_file
 
 REQUIRED_CASE_KEYS = {"suspension", "direction", "parameters", "rms_relative_displacement_m",
                       "weighted_rms_acceleration_m_s2", "improvement_percent"}
@@ -40,8 +39,9 @@ def full(tmp_path_factory):
 
 def test_json_has_exactly_the_documented_shape(full):
     doc, _ = full
-    assert set(doc) == {"variant", "excitation", "weight", "integration_time_s", "cases", "total_values"}
-    assert doc["variant"] == "two-unit"
+    assert set(doc) == {"variant", "platform", "excitation", "weight", "integration_time_s", "cases",
+                        "total_values", "paper"}
+    assert doc["variant"] == "two-unit" and doc["platform"] == "two-unit"
     assert set(doc["excitation"]) == {"name", "seed", "fs", "duration_s"}
     assert doc["excitation"]["seed"] == 1320 and doc["excitation"]["fs"] == 400 and doc["excitation"]["duration_s"] == 162
     assert doc["weight"] == 0.9 and doc["integration_time_s"] == 20
@@ -54,7 +54,28 @@ def test_json_has_exactly_the_documented_shape(full):
             assert isinstance(case[key], float) and math.isfinite(case[key])
     assert [t["suspension"] for t in doc["total_values"]] == ["passive", "skyhook", "mr"]
     for t in doc["total_values"]:
-        assert set(t) == {"suspension", "a_v_m_s2", "comfort"}
+        assert set(t) == {"suspension", "a_v_m_s2", "comfort", "paper"}
+
+
+def test_packaged_study_on_the_default_record_sets_the_paper_beside_ours_with_the_reasons(full):
+    doc, out = full
+    cases = {(c["suspension"], c["direction"]): c for c in doc["cases"]}
+    for c in doc["cases"]:
+        p = c["paper"]
+        assert p["rms_relative_displacement_m"] > 0 and p["weighted_rms_acceleration_m_s2"] > 0
+        dev = p["deviation"]
+        assert dev["weighted_rms_acceleration_m_s2_percent"] == pytest.approx(
+            100 * (c["weighted_rms_acceleration_m_s2"] / p["weighted_rms_acceleration_m_s2"] - 1))
+        if c["suspension"] != "passive":
+            assert dev["improvement_points"] == pytest.approx(c["improvement_percent"] - p["improvement_percent"])
+    assert cases[("skyhook", "x")]["paper"]["c_sky"] == 6904.5
+    skyhook_total = next(t for t in doc["total_values"] if t["suspension"] == "skyhook")
+    assert skyhook_total["paper"]["a_v_m_s2"] == 0.1328
+    findings = " ".join(doc["paper"]["findings"])
+    assert "6904.5 N s/m lies above our interval's cap of 6000 N s/m" in findings
+    assert "0.01139 s^2" in findings and "0.00917 s^2" in findings  # the passive bound, x and y
+    assert "not reachable by Eq. 5" in findings
+    assert "cannot match the paper" in out and "6904.5" in out
 
 
 def test_table_is_consistent_and_reproduces_the_papers_mr_improvement(full):
@@ -86,50 +107,37 @@ def test_printed_table_states_the_reference_of_the_displacement(full):
     assert "100 (1 - a_w / a_w,passive)" in out
 
 
-@pytest.fixture
-def small_study(tmp_path):
-    """The packaged study with a short window and a small search, for fast end-to-end runs."""
-    text = study_file().read_text()
-    for old, new in (("integration_time_s = 20.0", "integration_time_s = 4.0"),
-                     ("population_size = 10", "population_size = 5"),
-                     ("max_generations = 60", "max_generations = 4")):
-        assert old in text
-        text = text.replace(old, new)
-    path = tmp_path / "small.toml"
-    path.write_text(text)
-    return path
-
-
 def test_same_seed_gives_the_same_json_bit_for_bit(small_study, tmp_path, capsys):
+    study = small_study()
     files = [tmp_path / f"{i}.json" for i in range(3)]
     for path, seed in zip(files, (4, 4, 5)):
-        code, _, err = run(["reproduce", "--study", str(small_study), "--seed", str(seed), "--json", str(path),
+        code, _, err = run(["reproduce", "--study", str(study), "--seed", str(seed), "--json", str(path),
                             "--quiet"], capsys)
         assert code == 0, err
     assert files[0].read_bytes() == files[1].read_bytes()
     a, c = (json.loads(p.read_text()) for p in (files[0], files[2]))
     assert {x["optimiser_seed"] for x in a["cases"]} == {4} and {x["optimiser_seed"] for x in c["cases"]} == {5}
     assert files[0].read_bytes() != files[2].read_bytes()  # the seed does reach the search
+    assert "paper" not in a and all("paper" not in c for c in a["cases"])  # a copy is a user's study
 
 
 @pytest.mark.parametrize("suspension, direction", [("passive", "y"), ("mr", "x")])
 def test_another_seed_gives_the_same_optimum_within_tolerance(full, suspension, direction):
-    from platform_suspension.study import optimise_case
-    from platform_suspension.study.reproduction import default_record
+    from platform_suspension.study import default_record, optimise_case
 
     doc, _ = full
     seed0 = next(c for c in doc["cases"] if (c["suspension"], c["direction"]) == (suspension, direction))
     study = load_study()
     case = study.case(suspension, direction)
-    other = optimise_case(study, case, default_record(), seed=1, progress=False)
+    other = optimise_case(study, suspension, direction, default_record(), seed=1)
     for v in case.variables:  # within 0.5 % of each search interval
         assert abs(other.parameters[v.name] - seed0["parameters"][v.name]) <= 5e-3 * (v.upper - v.lower)
-    assert other.weighted_rms_acceleration == pytest.approx(seed0["weighted_rms_acceleration_m_s2"], rel=2e-3)
+    assert other.objectives["f_acc"] == pytest.approx(seed0["weighted_rms_acceleration_m_s2"], rel=2e-3)
 
 
 def test_out_writes_json_csv_and_labelled_figures(small_study, tmp_path, capsys):
     out = tmp_path / "outputs"
-    code, stdout, err = run(["reproduce", "--study", str(small_study), "--out", str(out), "--quiet"], capsys)
+    code, stdout, err = run(["reproduce", "--study", str(small_study()), "--out", str(out), "--quiet"], capsys)
     assert code == 0, err
     assert f"outputs written to {out.resolve()}" in stdout
     rows = list(csv.DictReader((out / "table1_two_unit.csv").open()))

@@ -20,6 +20,7 @@ _COMMANDS = {
     "simulate": (".simulate:simulate", "Simulate one suspension design on one axis."),
     "reproduce": (".reproduce:reproduce", "Optimise the study's cases and print its tables."),
     "calibrate": (".calibrate:calibrate", "Rerun the calibrations of the default excitation and MR dampers."),
+    "study": (".study:study", "Write and run a study file of your own machine."),
 }
 
 

@@ -12,7 +12,7 @@ def _say(quiet: bool):
 
 
 def _excitation(write: bool, quiet: bool) -> None:
-    from ..study.calibration import calibrate_excitation, write_excitation_calibration
+    from ..study.calibration_excitation import calibrate_excitation, write_excitation_calibration
 
     click.echo("calibrating the synthetic cabin record (SPEC 4) ...", err=True)
     cal = calibrate_excitation(progress=_say(quiet))
@@ -62,7 +62,7 @@ def _print_excitation(record) -> None:
 def _dampers(write: bool, quiet: bool) -> None:
     from rich.table import Table
 
-    from ..study.calibration import calibrate_damper, write_damper_set
+    from ..study.calibration_dampers import calibrate_damper, write_damper_set
 
     click.echo("calibrating the MR dampers' force size (SPEC 3) ...", err=True)
     table = Table(title="MR damper calibration: improvement of the optimised MR suspension over passive")
@@ -94,7 +94,7 @@ def calibrate() -> None:
     `excitation` refits the synthetic cabin record (spectral shape and levels) to the study's
     passive row and rewrites excitation/data/excavator_cabin.json; `dampers` refits the
     force-size factor of each MR damper set to the study's MR improvement and rewrites the
-    calibrated sets in suspensions/data; `all` runs both, in that order (the dampers are
+    calibrated sets in models/data; `all` runs both, in that order (the dampers are
     calibrated on the calibrated record).
     """
 

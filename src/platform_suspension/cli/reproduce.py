@@ -1,14 +1,13 @@
-"""`platform-suspension reproduce`: optimise the study's cases from scratch and print its tables."""
+"""`platform-suspension reproduce`: run the paper's studies from scratch and print their tables."""
 
 from __future__ import annotations
 
-import sys
-import time
 from pathlib import Path
 
 import click
 
 from ..errors import InputError
+from .outputs import run_and_report
 
 _VARIANTS = ("two-unit", "plate-3dof", "all")
 
@@ -25,27 +24,24 @@ _VARIANTS = ("two-unit", "plate-3dof", "all")
 @click.option("--fs", type=float, default=None, metavar="FS",
               help="Sampling rate [samples/s] of an --excitation file without a time column.")
 @click.option("--variant", type=click.Choice(_VARIANTS), default="two-unit", show_default=True,
-              help="Platform variant: the study's two-unit platform, the 3-DOF plate, or all of them.")
+              help="The paper's study: the two-unit platform, the 3-DOF plate, or both with their comparison.")
 @click.option("--study", "study_file", type=click.Path(dir_okay=False, path_type=Path), default=None,
-              help="Study definition (TOML, format of study/data/two_unit.toml) replacing the packaged one.")
+              help="A study file to run instead of the packaged one (same as `study run FILE`).")
 @click.option("--no-figures", is_flag=True, help="Skip the figures (with --out).")
 @click.option("--quiet", "-q", is_flag=True, help="No progress bars.")
 def reproduce(out_dir, json_file, seed, excitation_file, fs, variant, study_file, no_figures, quiet) -> None:
-    """Optimise every suspension of the study (Eq. 27) from scratch and print Table 1.
+    """Optimise every suspension of the paper's study (Eq. 27) from scratch and print Table 1.
 
     For each suspension (passive, skyhook, MR) and direction the design variables are
     optimised by seeded differential evolution on the excitation; the table lists the RMS
     relative displacement (about the static equilibrium), the weighted RMS acceleration
     (ISO 2631-1 Wd), the improvement over passive and the optimum parameters, then the
-    vibration total value a_V and its comfort class per suspension type.
+    vibration total value a_V and its comfort class per suspension type. On the embedded
+    record the paper's values stand beside ours, with our deviation and, where we cannot
+    match, why.
     """
-    from ..report import print_report, write_json, write_outputs
-    from ..study.variants import VARIANT_NAMES, available_variants, reproduce as run_variant
+    from ..study import load_study
 
-    if seed < 0:
-        raise InputError(f"--seed must be a non-negative integer, got {seed}; use e.g. --seed 0")
-    if json_file is not None and not json_file.resolve().parent.is_dir():
-        raise InputError(f"folder of --json {str(json_file)!r} does not exist; create it or choose another path")
     record = None
     if excitation_file is not None:
         from ..excitation import load
@@ -54,51 +50,13 @@ def reproduce(out_dir, json_file, seed, excitation_file, fs, variant, study_file
     elif fs is not None:
         raise InputError("--fs applies to an --excitation file only; give --excitation FILE or drop --fs")
 
-    study = None
     if study_file is not None:
         if variant != "two-unit":
-            raise InputError("--study applies to --variant two-unit only; drop --study or choose two-unit")
-        from ..study import load_study
-
-        study = load_study(study_file)
-
-    if variant == "all":
-        variants = [v for v in VARIANT_NAMES if v in available_variants()]
-        for v in VARIANT_NAMES:
-            if v not in variants:
-                click.echo(f"note: variant {v} is not available in this installation; skipped", err=True)
+            raise InputError("--study runs that file alone; drop --variant or --study")
+        studies = [load_study(study_file)]
+    elif variant == "all":
+        studies = [load_study("two-unit"), load_study("plate-3dof")]
     else:
-        variants = [variant]
-
-    progress = False if quiet else None
-    documents, written, results = [], [], {}
-    optimising = 0.0
-    for name in variants:
-        started = time.perf_counter()
-        options = {}
-        if name == "plate-3dof" and "two-unit" in results:
-            # The comparison reuses the two-unit optimisation instead of running it again.
-            options["two_unit"] = results["two-unit"]
-        result = run_variant(name, record, seed=seed, progress=progress, study=study, **options)
-        results[name] = result
-        optimising += time.perf_counter() - started
-        print_report(result)
-        documents.append(result)
-        if out_dir is not None:
-            written.extend(write_outputs(result, out_dir, figures=not no_figures))
-    if json_file is not None:
-        if len(documents) == 1:
-            write_json(documents[0], json_file)
-        else:
-            from .._io import write_json_atomic
-
-            write_json_atomic(json_file, {"variants": [d.to_dict() for d in documents]})
-        written.append(json_file)
-    click.echo(f"optimised {sum(len(d.cases) for d in documents)} cases in {optimising:.1f} s")
-    for path in written:
-        click.echo(f"  wrote {path}")
-    if out_dir is not None:
-        click.echo(f"outputs written to {out_dir.resolve()}")
-    elif json_file is not None:
-        click.echo(f"JSON written to {json_file}")
-    sys.stdout.flush()
+        studies = [load_study(variant)]
+    run_and_report(studies, record=record, out_dir=out_dir, json_file=json_file, seed=seed,
+                   figures=not no_figures, quiet=quiet)

@@ -1,16 +1,19 @@
-"""Optimisation of suspension parameters for comfort against travel (Eq. 27).
+"""Optimisation of design variables in a box; it knows no physics.
 
-``Problem`` (what: variables, intervals, metrics) + ``DifferentialEvolution`` (how) +
-``Termination`` (when to stop) -> :func:`minimize` -> :class:`OptimizationResult`.
+``Problem`` (what: variables, intervals, objective arrays for a batch of designs) +
+``WeightedSum`` (how the objectives become one number: Eq. 27) + ``DifferentialEvolution``
+(how to search; any object with the :class:`Algorithm` interface) + ``Termination`` (when to
+stop) -> :func:`minimize` -> :class:`OptimizationResult`.
 """
 
-from .algorithm import DifferentialEvolution, Termination
+from .algorithm import Algorithm, AlgorithmOutcome, DifferentialEvolution, Termination
 from .minimize import minimize
-from .objective import DEFAULT_WEIGHT, validate_weight, weighted_objective
-from .problem import DesignVariable, Metrics, Problem, SimulatedMetrics, suspension_problem
+from .problem import DesignVariable, Problem, design_columns
 from .result import OptimizationResult
+from .scalarize import DEFAULT_WEIGHT, WeightedSum, validate_weight, weighted_objective
 
 __all__ = [
-    "DEFAULT_WEIGHT", "DesignVariable", "DifferentialEvolution", "Metrics", "OptimizationResult",
-    "Problem", "SimulatedMetrics", "Termination", "minimize", "suspension_problem", "validate_weight", "weighted_objective",
+    "Algorithm", "AlgorithmOutcome", "DEFAULT_WEIGHT", "DesignVariable", "DifferentialEvolution",
+    "OptimizationResult", "Problem", "Termination", "WeightedSum", "design_columns", "minimize",
+    "validate_weight", "weighted_objective",
 ]

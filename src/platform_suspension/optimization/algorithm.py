@@ -1,8 +1,23 @@
-"""Optimisation algorithms and termination criteria (configuration only; see ``minimize``)."""
+"""Optimisation algorithms and termination criteria.
+
+An algorithm is any object with
+
+* ``n_objectives``: 1 for a single-objective algorithm (it minimises a scalarisation of the
+  problem's objectives, e.g. Eq. 27), or the number of objectives it handles at once (a
+  multi-objective algorithm such as an NSGA-II adapter, which needs no scalarisation), and
+* ``run(fn, lower, upper, termination, *, seed, on_generation) -> AlgorithmOutcome``, where
+  ``fn(X)`` maps a batch of designs of shape ``(n, n_var)`` to values of shape ``(n,)``
+  (or ``(n, n_objectives)``) and ``on_generation(generation, best)`` is called after every
+  generation.
+
+:func:`~platform_suspension.optimization.minimize` runs one on a problem.
+"""
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
+from typing import Callable, Protocol
 
 import numpy as np
 
@@ -11,6 +26,47 @@ from ..errors import InputError
 _STRATEGIES = ("best1bin", "best1exp", "rand1bin", "rand1exp", "rand2bin", "rand2exp",
                "randtobest1bin", "randtobest1exp", "currenttobest1bin", "currenttobest1exp",
                "best2bin", "best2exp")
+
+
+@dataclass(frozen=True)
+class AlgorithmOutcome:
+    """What an algorithm's :meth:`run` returns.
+
+    Attributes
+    ----------
+    x : numpy.ndarray
+        Best design, shape (n_var,) (a multi-objective algorithm: the front, (n, n_var)).
+    fun : float or numpy.ndarray
+        Its value(s).
+    nit : int
+        Generations (iterations) of the search.
+    success : bool
+        True if the search met its tolerance before its limit.
+    message : str
+        Why it stopped.
+    history : numpy.ndarray
+        Best value after each generation (index 0: the initial population).
+    polished : bool
+        True if a local refinement improved on the global search.
+    """
+
+    x: np.ndarray
+    fun: float | np.ndarray
+    nit: int
+    success: bool
+    message: str
+    history: np.ndarray
+    polished: bool = False
+
+
+class Algorithm(Protocol):
+    """The interface :func:`~platform_suspension.optimization.minimize` expects (see the module docstring)."""
+
+    n_objectives: int
+
+    def run(self, fn: Callable[[np.ndarray], np.ndarray], lower: np.ndarray, upper: np.ndarray,
+            termination: "Termination", *, seed: int,
+            on_generation: Callable[[int, float], None] | None = None) -> AlgorithmOutcome: ...
 
 
 @dataclass(frozen=True)
@@ -58,6 +114,9 @@ class DifferentialEvolution:
     polish_step: float = 1e-4
     polish_maxiter: int = 60
 
+    #: A single-objective algorithm: it minimises a scalarisation (Eq. 27).
+    n_objectives = 1
+
     def __post_init__(self) -> None:
         if int(self.population_size) != self.population_size or self.population_size < 5:
             raise InputError(f"population size must be an integer >= 5, got {self.population_size!r}; use e.g. 10")
@@ -74,6 +133,89 @@ class DifferentialEvolution:
             raise InputError(f"polish step must lie in (0, 0.1) of the interval, got {self.polish_step!r}; use e.g. 1e-4")
         if int(self.polish_maxiter) != self.polish_maxiter or self.polish_maxiter < 1:
             raise InputError(f"polish iterations must be a positive integer, got {self.polish_maxiter!r}")
+
+    def run(self, fn, lower, upper, termination: "Termination", *, seed: int,
+            on_generation=None) -> AlgorithmOutcome:
+        """Seeded differential evolution of `fn` over the box, then the polish.
+
+        Parameters
+        ----------
+        fn : callable
+            ``fn(X) -> f`` for a batch of shape (n, n_var); f of shape (n,).
+        lower, upper : numpy.ndarray
+            The box.
+        termination : Termination
+            When the global search stops.
+        seed : int
+            Seed of the search; the same seed gives bit-identical results.
+        on_generation : callable, optional
+            ``on_generation(generation, best)`` after every generation.
+
+        Returns
+        -------
+        AlgorithmOutcome
+        """
+        from scipy.optimize import differential_evolution
+
+        history: list[float] = []
+
+        def de_func(xt: np.ndarray) -> np.ndarray:
+            # SciPy hands a vectorised objective the designs as columns, shape (n_var, S).
+            f = fn(np.ascontiguousarray(np.atleast_2d(xt.T)))
+            if not history:  # first call: the initial population
+                history.append(float(np.min(f)))
+            return f
+
+        def callback(intermediate_result):
+            history.append(float(intermediate_result.fun))
+            if on_generation is not None:
+                on_generation(len(history) - 1, history[-1])
+
+        with warnings.catch_warnings():
+            # SciPy warns that `updating` is forced to "deferred" when vectorised: we ask for it.
+            warnings.simplefilter("ignore", UserWarning)
+            de = differential_evolution(
+                de_func, list(zip(lower, upper)), strategy=self.strategy,
+                maxiter=int(termination.max_generations), popsize=int(self.population_size),
+                tol=termination.tol, atol=termination.atol, mutation=self.mutation,
+                recombination=self.recombination, rng=seed, callback=callback,
+                polish=False, init=self.init, updating="deferred", vectorized=True,
+            )
+        x_best, f_best = np.asarray(de.x, dtype=float), float(de.fun)
+        polished = False
+        if self.polish:
+            x_pol, f_pol = polish_box(fn, x_best, lower, upper, self.polish_step, self.polish_maxiter)
+            if f_pol < f_best:
+                x_best, f_best, polished = x_pol, f_pol, True
+        return AlgorithmOutcome(x=x_best, fun=f_best, nit=int(de.nit), success=bool(de.success),
+                                message=str(de.message), history=np.array(history), polished=polished)
+
+
+def polish_box(fn, x0, lower, upper, step, maxiter):
+    """L-BFGS-B from `x0` in unit-box coordinates; the value and the central-difference
+    gradient come from one batch of 2 n + 1 designs (one parallel evaluation)."""
+    from scipy.optimize import minimize as scipy_minimize
+
+    span = upper - lower
+    n = x0.size
+    eye = np.eye(n)
+
+    def value_and_gradient(u):
+        up = np.minimum(u + step * eye, 1.0)
+        dn = np.maximum(u - step * eye, 0.0)
+        f = fn(to_box(np.vstack([u[None, :], up, dn]), lower, upper))
+        h = np.diag(up) - np.diag(dn)  # one-sided at a bound: the actual spacing
+        return float(f[0]), (f[1:n + 1] - f[n + 1:]) / h
+
+    u0 = np.clip((x0 - lower) / span, 0.0, 1.0)
+    res = scipy_minimize(value_and_gradient, u0, jac=True, method="L-BFGS-B",
+                         bounds=[(0.0, 1.0)] * n, options={"maxiter": int(maxiter)})
+    return to_box(np.clip(res.x, 0.0, 1.0), lower, upper), float(res.fun)
+
+
+def to_box(u, lower, upper):
+    """Unit-box coordinates to design values, never outside [lower, upper] by rounding."""
+    return np.clip(lower + (upper - lower) * u, lower, upper)
 
 
 @dataclass(frozen=True)

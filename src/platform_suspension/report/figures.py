@@ -169,6 +169,36 @@ def plot_skyhook_force_surface(c_sky: float, velocity_max: float = 0.05, relativ
     return fig
 
 
+def plot_history(history, ax=None, label: str | None = None, color=None):
+    """Convergence of one optimisation: best objective f_op (Eq. 27) per generation.
+
+    Parameters
+    ----------
+    history : array_like
+        Best value after each generation (``OptimizationResult.history``).
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw on; a new figure is made if omitted.
+    label : str, optional
+        Legend label.
+    color : optional
+        Line colour.
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+    """
+    if ax is None:
+        ax = Figure(figsize=(6, 4), layout="constrained").subplots()
+    history = np.asarray(history)
+    ax.plot(np.arange(history.size), history, marker=".", label=label, color=color)
+    ax.set_xlabel("generation [-]")
+    ax.set_ylabel("best objective f_op (Eq. 27) [-]")
+    ax.grid(True, alpha=0.3)
+    if label is not None:
+        ax.legend()
+    return ax
+
+
 def plot_convergence(results: Mapping[str, object], title: str = "Optimisation convergence") -> Figure:
     """Best f_op per generation of several optimisations, one panel per direction.
 
@@ -189,8 +219,7 @@ def plot_convergence(results: Mapping[str, object], title: str = "Optimisation c
     for ax, direction in zip(panels, directions):
         for (suspension, d), result in results.items():
             if d == direction:
-                result.plot(ax=ax, label=suspension)
-                ax.lines[-1].set_color(COLOURS.get(suspension))
+                plot_history(result.history, ax, label=suspension, color=COLOURS.get(suspension))
         ax.legend(fontsize=8)
         ax.set_title(f"direction {direction}", fontsize=10)
     fig.suptitle(title, fontsize=10)
@@ -198,13 +227,14 @@ def plot_convergence(results: Mapping[str, object], title: str = "Optimisation c
 
 
 def study_figures(result, out_dir, *, window_s: float = 10.0) -> list[Path]:
-    """All figures of a reproduced study, written into `out_dir` (which must exist).
+    """All figures of a finished study, written into `out_dir` (which must exist).
+
+    Drawn from what the result stores (the record, the optimum designs' histories over the
+    window, the convergence histories): nothing is simulated here.
 
     Parameters
     ----------
     result : StudyResult
-        The reproduction (its record and optimum designs are simulated again for the
-        time histories).
     out_dir : path
         Output folder.
     window_s : float, default 10
@@ -214,39 +244,87 @@ def study_figures(result, out_dir, *, window_s: float = 10.0) -> list[Path]:
     Returns
     -------
     list of pathlib.Path
-        Files written.
+        Files written: excitation, time histories per direction, the skyhook force surface
+        (when the study has a skyhook case), convergence; for the plate also its yaw and layout.
     """
-    from ..simulation import simulate
-    from ..study.cases import suspension_template
-
     out = Path(os.fspath(out_dir))
     study, record = result.study, result.record
+    plate = result.platform == "plate-3dof"
+    start = study.window_start_s
     written = []
-    axes = [d.record_axis for d in study.directions.values()]
-    fig = plot_excitation(record, axes, window=(study.window_start_s, study.integration_time_s))
+    axes = list(dict.fromkeys(d.record_axis for d in study.directions.values()))
+    fig = plot_excitation(record, axes, window=(start, study.integration_time_s))
     written.append(save_figure(fig, out / "excitation.png"))
 
-    for name, direction in study.directions.items():
-        runs = {}
-        for case in result.cases:
-            if case.direction != name:
-                continue
-            definition = study.case(case.suspension, name)
-            template = suspension_template(definition, parameter_set=case.parameter_set)
-            runs[case.suspension] = simulate(template.replace(**dict(case.parameters)), direction.mass_kg,
-                                             record.axis(direction.record_axis), study.integration_time_s,
-                                             start=study.window_start_s)
-        start = study.window_start_s
-        fig = plot_time_histories(runs, name, window=(start, start + window_s))
+    for name in study.directions:
+        runs = {c.suspension: c.history for c in result.cases if c.direction == name and c.history is not None}
+        if not runs:
+            continue
+        label = f"{name} (plate, seat point)" if plate else name
+        fig = plot_time_histories(runs, label, window=(start, start + window_s))
         written.append(save_figure(fig, out / f"time_histories_{name}.png"))
+    if plate:
+        written.append(save_figure(plot_rotation(result.cases, result.rotations, (start, start + window_s)),
+                                   out / "rotation.png"))
+        written.append(save_figure(plot_plate_layout(study.platform.geometry), out / "plate_layout.png"))
 
-    sky = [c for c in result.cases if c.suspension == "skyhook"]
+    sky = [c for c in result.cases if "c_sky" in c.parameters]
     if sky:
         c = sky[0]
-        fig = plot_skyhook_force_surface(c.parameters["c_sky"], label=f"(optimum, direction {c.direction})")
+        label = ("(optimum x unit, one plate damper carries half)" if plate
+                 else f"(optimum, direction {c.direction})")
+        fig = plot_skyhook_force_surface(c.parameters["c_sky"], label=label)
         written.append(save_figure(fig, out / "skyhook_force_surface.png"))
 
-    fig = plot_convergence({(c.suspension, c.direction): c.optimization for c in result.cases},
-                           title=f"Optimisation convergence (seed {result.seed})")
-    written.append(save_figure(fig, out / "convergence.png"))
+    if plate:
+        runs = {(c.suspension, "x, y (joint)"): c.optimization for c in result.cases if c.direction == "x"}
+        title = f"Optimisation convergence, 3-DOF plate (seed {result.seed})"
+    else:
+        runs = {(c.suspension, c.direction): c.optimization for c in result.cases}
+        title = f"Optimisation convergence (seed {result.seed})"
+    written.append(save_figure(plot_convergence(runs, title=title), out / "convergence.png"))
     return written
+
+
+def plot_rotation(cases, rotations: Mapping, window) -> Figure:
+    """Yaw of the optimised plates about the static equilibrium [mrad] over `window` (start, end) [s]."""
+    fig = Figure(figsize=(9.0, 3.5), layout="constrained")
+    ax = fig.subplots()
+    times = {c.suspension: c.history.time for c in cases if c.history is not None}
+    for name, rotation in rotations.items():
+        t = np.asarray(times[name])
+        keep = (t >= window[0]) & (t <= window[1])
+        ax.plot(t[keep], 1e3 * np.asarray(rotation)[keep], lw=0.8, color=COLOURS.get(name), label=name)
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("plate yaw [mrad]")
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="upper right", fontsize=8, ncol=3)
+    fig.suptitle("Yaw of the optimised plates (about the static equilibrium)", fontsize=10)
+    return fig
+
+
+def plot_plate_layout(geometry) -> Figure:
+    """Plan view of a plate: outline, springs and dampers with their axes, centre of mass, seat point."""
+    from matplotlib.patches import Rectangle
+
+    fig = Figure(figsize=(5.5, 5.0), layout="constrained")
+    ax = fig.subplots()
+    if np.isfinite(geometry.length) and np.isfinite(geometry.width):
+        ax.add_patch(Rectangle((-geometry.length / 2, -geometry.width / 2), geometry.length, geometry.width,
+                               fill=False, lw=1.2))
+    arrow = 0.08
+    for units, colour, label in ((geometry.springs, "tab:blue", "spring"), (geometry.dampers, "tab:red", "damper")):
+        for i, u in enumerate(units):
+            dx, dy = (arrow, 0.0) if u.axis == "x" else (0.0, arrow)
+            ax.annotate("", xy=(u.point[0] + dx, u.point[1] + dy), xytext=u.point,
+                        arrowprops=dict(arrowstyle="-|>", color=colour, lw=1.2))
+            ax.plot(*u.point, "o", color=colour, ms=4, label=label if i == 0 else None)
+    ax.plot(*geometry.com, "kx", ms=9, label="centre of mass")
+    ax.plot(*geometry.seat_point, "s", mfc="none", mec="tab:green", ms=9, label="seat reference point")
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (forward) [m]")
+    ax.set_ylabel("y (left) [m]")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.0, 1.0))
+    ax.set_title(f"{geometry.name}: {geometry.mass:g} kg, J = {geometry.yaw_inertia:.2f} kg m$^2$", fontsize=9)
+    return fig

@@ -1,19 +1,16 @@
-"""Reports of a reproduced study: the printed tables, the CSV and JSON files.
+"""Printed tables and CSV text of a finished study (no simulation).
 
 :func:`print_report` prints Table 1 (per case: RMS relative displacement, weighted RMS
-acceleration, improvement over passive, optimum parameters, with the paper's values beside
-ours where it gives them) and the total values with their comfort class;
-:func:`write_outputs` writes the JSON, the CSV and the figures, every file atomically.
+acceleration, improvement over passive, optimum parameters; for a packaged paper study on its
+default record the paper's values and our deviation beside ours, and the findings where we
+cannot match), the total values with their comfort class, and the platform's own tables (the
+plate's a_V, travel, yaw and modes; a comparison with another study).
 """
 
 from __future__ import annotations
 
 import csv
 import io
-import os
-from pathlib import Path
-
-from .._io import write_json_atomic, write_text_atomic
 
 #: The reference of the relative displacement, stated with every table.
 DISPLACEMENT_NOTE = ("Relative displacement is measured about the static equilibrium "
@@ -47,43 +44,49 @@ def print_report(result, console=None) -> None:
         # Off a terminal rich assumes 80 columns; the table needs a little more.
         console = Console(width=None if sys.stdout.isatty() else 120)
     study = result.study
+    paper = result.paper
     exc = result.excitation
     seed = f", seed {exc['seed']}" if exc.get("seed") is not None and f"seed {exc['seed']}" not in exc["name"] else ""
+    caption = (f"Excitation: {exc['name']}{seed}, {exc['duration_s']:g} s at {exc['fs']:g} samples/s. "
+               f"{DISPLACEMENT_NOTE} {IMPROVEMENT_NOTE} * optimum on the bound of its search interval.")
+    if paper is not None:
+        caption += f" In parentheses: the paper's value and our deviation from it; {paper.citation}."
+    for note in result.notes:
+        caption += f" {note[0].upper()}{note[1:]}."
     table = Table(title=f"Table 1 ({result.variant}): optimised suspensions, T = {result.integration_time_s:g} s, "
                         f"w = {result.weight:g}, optimiser seed {result.seed}",
-                  caption=f"Excitation: {exc['name']}{seed}, {exc['duration_s']:g} s at {exc['fs']:g} samples/s. "
-                          f"{DISPLACEMENT_NOTE} {IMPROVEMENT_NOTE} * optimum on the bound of its search "
-                          f"interval. In parentheses: the paper's value and our deviation from it; {study.paper.get('citation', study.citation)}.",
-                  caption_justify="left")
+                  caption=caption, caption_justify="left")
     table.add_column("suspension")
     table.add_column("dir.")
+    sub = "\n[dim](paper)[/dim]" if paper is not None else ""
     for header in ("rms rel. disp. [m]", "a_w [m/s^2]", "improv. [%]", "k [N/m]", "c, c_sky [N s/m] | I"):
-        table.add_column(escape(header) + "\n[dim](paper)[/dim]", justify="right")
+        table.add_column(escape(header) + sub, justify="right")
     for case in result.cases:
-        paper = study.paper.get(case.suspension, {}).get(case.direction, {})
+        values = {} if paper is None else dict(paper.cases.get((case.suspension, case.direction), {}))
+        deviation = {} if paper is None else dict(paper.deviations.get((case.suspension, case.direction), {}))
         bound = case.optimization.at_bound
-
         level_name = next(n for n in case.parameters if n != "k")
 
         def cell(value, fmt, key, name=None):
             text = fmt.format(value)
             if name is not None and name in bound:
                 text += " [yellow]*[/yellow]"
-            if key in paper:
+            if key in values:
                 paper_fmt = "{:.3f} A" if key == "command" else fmt  # the paper gives currents in A
-                deviation = ""
-                if key in ("rms_relative_displacement_m", "weighted_rms_acceleration_m_s2", "k") or (
-                        key == level_name and key != "command"):
-                    deviation = f", {100 * (value / paper[key] - 1):+.1f} %"
-                elif key == "improvement_percent":
-                    deviation = f", {value - paper[key]:+.1f} pt"
-                text += f"\n[dim]({paper_fmt.format(paper[key])}{deviation})[/dim]"
+                dev = ""
+                if f"{key}_percent" in deviation:
+                    dev = f", {deviation[key + '_percent']:+.1f} %"
+                elif key == "improvement_percent" and "improvement_points" in deviation:
+                    dev = f", {deviation['improvement_points']:+.1f} pt"
+                text += f"\n[dim]({paper_fmt.format(values[key])}{dev})[/dim]"
             return text
 
         level_unit = {"c": "", "c_sky": "", "command": f" {case.units.get('command', '')}"}.get(level_name, "")
         level_fmt = "{:.3f}" + level_unit if level_name == "command" else "{:.1f}"
-        improvement = "-" if case.suspension == "passive" else cell(case.improvement_percent, "{:.1f}",
-                                                                    "improvement_percent")
+        if case.improvement_percent is None or case.improvement_percent == 0.0 and case.model == "passive":
+            improvement = "-"
+        else:
+            improvement = cell(case.improvement_percent, "{:.1f}", "improvement_percent")
         table.add_row(
             case.suspension, case.direction,
             cell(case.rms_relative_displacement_m, "{:.5f}", "rms_relative_displacement_m"),
@@ -94,33 +97,85 @@ def print_report(result, console=None) -> None:
         )
     console.print(table)
 
-    totals = Table(title="Vibration total value a_V = sqrt(a_wx^2 + a_wy^2) (Eq. 30, comfort, k = 1) "
-                         "and ISO 2631-1 Annex C comfort class")
-    totals.add_column("suspension")
-    totals.add_column(escape("a_V [m/s^2]"), justify="right")
-    totals.add_column("comfort")
-    paper_totals = study.paper.get("total_values", {})
-    for t in result.total_values:
-        p = paper_totals.get(t.suspension)
-        a = f"{t.a_v_m_s2:.4f}" + (
-            f" [dim](paper {p['a_v_m_s2']:.4f}, {100 * (t.a_v_m_s2 / p['a_v_m_s2'] - 1):+.1f} %)[/dim]" if p else "")
-        c = t.comfort + (f" [dim](paper: {p['comfort']})[/dim]" if p else "")
-        totals.add_row(t.suspension, a, c)
-    console.print(totals)
-    # Variants may add tables of their own (the 3-DOF plate: rotation, modes, comparison).
-    for table in getattr(result, "extra_tables", lambda: ())():
-        console.print(table)
+    if result.total_values:
+        totals = Table(title="Vibration total value a_V = sqrt(a_wx^2 + a_wy^2) (Eq. 30, comfort, k = 1) "
+                             "and ISO 2631-1 Annex C comfort class")
+        totals.add_column("suspension")
+        totals.add_column(escape("a_V [m/s^2]"), justify="right")
+        totals.add_column("comfort")
+        for t in result.total_values:
+            p = {} if paper is None else paper.totals.get(t.suspension, {})
+            a = f"{t.a_v_m_s2:.4f}" + (
+                f" [dim](paper {p['a_v_m_s2']:.4f}, {p['deviation_percent']:+.1f} %)[/dim]" if p else "")
+            c = t.comfort + (f" [dim](paper: {p['comfort']})[/dim]" if p.get("comfort") else "")
+            totals.add_row(t.suspension, a, c)
+        console.print(totals)
+    else:
+        console.print("No total value a_V: it needs every direction of the seat in each suspension.")
+    for extra in platform_tables(result):
+        console.print(extra)
+    if paper is not None and paper.findings:
+        console.print("[bold]Where the reproduction cannot match the paper[/bold]")
+        for finding in paper.findings:
+            console.print(escape(f"- {finding}"))
+
+
+def platform_tables(result) -> tuple:
+    """Rich tables printed after Table 1: the plate's own quantities and a comparison."""
+    from rich.markup import escape
+    from rich.table import Table
+
+    tables = []
+    g = getattr(result.study.platform, "geometry", None)
+    if result.summaries and g is not None:
+        note = result.notes[0] if result.notes else ""
+        t = Table(title=f"3-DOF plate: {g.mass:g} kg, J = {g.yaw_inertia:.2f} kg m^2, centre of mass "
+                        f"({1e3 * g.com[0]:.0f}, {1e3 * g.com[1]:.0f}) mm from the plate centre",
+                  caption=f"Optimised jointly: {note}.", caption_justify="left")
+        t.add_column("suspension")
+        for header in ("a_V [m/s^2]", "rms travel [mm]", "yaw rms [mrad]", "natural frequencies [Hz]"):
+            t.add_column(escape(header), justify="right")
+        for name, s in result.summaries.items():
+            freqs = ", ".join(f"{f:.2f}" for f in s["natural_frequencies_hz"])
+            t.add_row(name, f"{s['total_value_m_s2']:.4f}", f"{1e3 * s['rms_travel_m']:.3f}",
+                      f"{1e3 * s['rotation_rms_rad']:.3f}", freqs)
+        tables.append(t)
+    if result.comparison is not None:
+        tables.append(comparison_table(result.comparison))
+    return tuple(tables)
+
+
+def comparison_table(comparison):
+    """A :class:`~platform_suspension.study.PlatformComparison` as a rich Table."""
+    from rich.markup import escape
+    from rich.table import Table
+
+    a, b = comparison.names
+    t = Table(title=f"{a} vs {b} (optimised, same excitation and intervals)", caption=comparison.note,
+              caption_justify="left")
+    t.add_column("suspension")
+    for header in (f"a_V {a} [m/s^2]", f"a_V {b} [m/s^2]", "change [%]", f"travel {a} [mm]",
+                   f"travel {b} [mm]", "change [%]", f"{b} yaw [mrad]", "better"):
+        t.add_column(escape(header), justify="right")
+    for r in comparison.rows:
+        t.add_row(r.suspension, f"{r.a_v_m_s2[0]:.4f}", f"{r.a_v_m_s2[1]:.4f}", f"{r.a_v_change_percent:+.1f}",
+                  f"{1e3 * r.travel_m[0]:.3f}", f"{1e3 * r.travel_m[1]:.3f}", f"{r.travel_change_percent:+.1f}",
+                  f"{1e3 * r.rotation_rms_rad:.3f}", r.better)
+    return t
 
 
 def table_csv(result) -> str:
-    """Table 1 of a reproduced study as CSV text (one row per case, :data:`CSV_COLUMNS`)."""
-    study = result.study
+    """Table 1 of a finished study as CSV text (one row per case, :data:`CSV_COLUMNS`).
+
+    The ``paper_*`` columns are filled only where the result carries the paper's values.
+    """
+    paper = result.paper
     buffer = io.StringIO()
     writer = csv.DictWriter(buffer, fieldnames=CSV_COLUMNS, lineterminator="\n")
     writer.writeheader()
     for case in result.cases:
         p = case.parameters
-        paper = study.paper.get(case.suspension, {}).get(case.direction, {})
+        values = {} if paper is None else dict(paper.cases.get((case.suspension, case.direction), {}))
         writer.writerow({
             "variant": result.variant, "suspension": case.suspension, "direction": case.direction,
             "model": case.model, "k_N_per_m": repr(p["k"]) if "k" in p else "",
@@ -130,61 +185,14 @@ def table_csv(result) -> str:
             "command_unit": case.units.get("command", "") if "command" in p else "",
             "rms_relative_displacement_m": repr(case.rms_relative_displacement_m),
             "weighted_rms_acceleration_m_s2": repr(case.weighted_rms_acceleration_m_s2),
-            "improvement_percent": repr(case.improvement_percent),
+            "improvement_percent": "" if case.improvement_percent is None else repr(case.improvement_percent),
             "objective": repr(float(case.optimization.fun)), "evaluations": case.optimization.nfev,
-            "parameter_set": case.parameter_set or "", "force_scale": "" if case.force_scale is None else repr(case.force_scale),
-            "paper_k": paper.get("k", ""), "paper_c_or_command": paper.get("c", paper.get("command", "")),
-            "paper_rms_relative_displacement_m": paper.get("rms_relative_displacement_m", ""),
-            "paper_weighted_rms_acceleration_m_s2": paper.get("weighted_rms_acceleration_m_s2", ""),
-            "paper_improvement_percent": paper.get("improvement_percent", ""),
+            "parameter_set": case.parameter_set or "",
+            "force_scale": "" if case.force_scale is None else repr(case.force_scale),
+            "paper_k": values.get("k", ""),
+            "paper_c_or_command": values.get("c", values.get("c_sky", values.get("command", ""))),
+            "paper_rms_relative_displacement_m": values.get("rms_relative_displacement_m", ""),
+            "paper_weighted_rms_acceleration_m_s2": values.get("weighted_rms_acceleration_m_s2", ""),
+            "paper_improvement_percent": values.get("improvement_percent", ""),
         })
     return buffer.getvalue()
-
-
-def write_json(result, path) -> Path:
-    """The reproduction's JSON document (:meth:`StudyResult.to_dict`), written atomically."""
-    write_json_atomic(path, result.to_dict())
-    return Path(os.fspath(path))
-
-
-def write_outputs(result, out_dir, *, figures: bool = True) -> list[Path]:
-    """Write the JSON, the CSV of Table 1 and (optionally) the figures into `out_dir`.
-
-    Parameters
-    ----------
-    result : StudyResult
-        The reproduction.
-    out_dir : path
-        Output folder; created if missing.
-    figures : bool, default True
-        Also write the figures (:func:`platform_suspension.report.figures.study_figures`).
-
-    Returns
-    -------
-    list of pathlib.Path
-        The files written.
-    """
-    out = Path(os.fspath(out_dir))
-    out.mkdir(parents=True, exist_ok=True)
-    stem = result.variant.replace("-", "_")
-    written = [write_json(result, out / f"reproduction_{stem}.json")]
-    csv_path = out / f"table1_{stem}.csv"
-    write_text_atomic(csv_path, table_csv(result))
-    written.append(csv_path)
-    comparison_csv = getattr(result, "comparison_csv", None)
-    if comparison_csv is not None:
-        comparison_path = out / f"comparison_{stem}.csv"
-        write_text_atomic(comparison_path, comparison_csv())
-        written.append(comparison_path)
-    if figures:
-        figure_dir = out / f"figures_{stem}"
-        figure_dir.mkdir(exist_ok=True)
-        # A variant with models of its own draws its own figures (the plate is not two 1-DOF units).
-        variant_figures = getattr(result, "study_figures", None)
-        if variant_figures is not None:
-            written.extend(variant_figures(figure_dir))
-        else:
-            from .figures import study_figures
-
-            written.extend(study_figures(result, figure_dir))
-    return written

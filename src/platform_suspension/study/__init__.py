@@ -1,15 +1,22 @@
-"""The study: its cases as data, the reproduction of its tables, and the calibrations.
+"""Studies as data: a TOML file a user writes -> one driver -> a finished result.
 
-:func:`load_study` reads the cases (``data/two_unit.toml``); :func:`reproduce` optimises them
-from scratch for a platform variant (:data:`VARIANTS`) and returns a :class:`StudyResult`.
+:func:`load_study` reads a study file into a :class:`StudyDefinition`; :func:`run_study`
+runs it on any platform and returns a :class:`StudyResult` (every table's numbers, the
+optimum designs' time histories and the convergence histories); the paper's two studies are
+packaged files (:data:`PAPER_STUDIES`) that :func:`reproduce` runs. The calibrations of the
+default record and of the MR dampers are in :mod:`.calibration_excitation` and
+:mod:`.calibration_dampers`.
 """
 
-from .definition import CaseDefinition, Direction, StudyDefinition, load_study
-from .reproduction import CaseResult, StudyResult, TotalValue, optimise_case, reproduce_two_unit
-from .variants import VARIANT_NAMES, available_variants, register_variant, reproduce
+from .comparison import ComparisonRow, PlatformComparison, compare_platforms
+from .definition import DATA_DIR, PAPER_STUDIES, ExcitationSource, StudyDefinition, load_study, paper_study_file
+from .driver import default_record, load_excitation, optimise_case, reproduce, run_study
+from .results import CaseResult, PaperView, StudyResult, TotalValue, excitation_summary
+from .template import STUDY_TEMPLATE, write_template
 
 __all__ = [
-    "CaseDefinition", "CaseResult", "Direction", "StudyDefinition", "StudyResult", "TotalValue",
-    "VARIANT_NAMES", "available_variants", "load_study", "optimise_case", "register_variant",
-    "reproduce", "reproduce_two_unit",
+    "CaseResult", "ComparisonRow", "DATA_DIR", "ExcitationSource", "PAPER_STUDIES", "PaperView",
+    "PlatformComparison", "STUDY_TEMPLATE", "StudyDefinition", "StudyResult", "TotalValue", "compare_platforms",
+    "default_record", "excitation_summary", "load_excitation", "load_study", "optimise_case", "paper_study_file",
+    "reproduce", "run_study", "write_template",
 ]

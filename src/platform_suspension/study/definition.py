@@ -1,8 +1,22 @@
-"""The study's cases as data: masses, integration time, weight, search intervals, paper values.
+"""A study as data: a TOML file a user writes, read into a :class:`StudyDefinition`.
 
-:func:`load_study` reads a study definition file (``data/two_unit.toml`` for the paper's
-two-unit platform) into a :class:`StudyDefinition`: every case is one suspension type in one
-direction, with the model that realises it and the search interval of each design variable.
+Format (see :data:`~platform_suspension.study.template.STUDY_TEMPLATE` for a commented file)::
+
+    [study]        name, platform ("two-unit" | "plate-3dof"), weight (w of Eq. 27),
+                   integration_time_s (T of Eq. 28-29), window_start_s, and optionally title,
+                   citation, weighting ("Wd"), total_value_factors ("comfort"), compare_with
+    [excitation]   record ("default" or a path relative to the study file), fs, units
+    [platform]     options of the platform (the plate: geometry)
+    [directions.x] mass_kg, springs (default 4), part, record_axis      (and [directions.y])
+    [suspensions.NAME.DIRECTION]
+                   model ("passive" | "skyhook" | "mr-bouc-wen" | "mr-lugre"), the search
+                   interval [lower, upper] of each of its design variables (k, c / c_sky /
+                   command), and for an MR model parameter_set and force_scale (optional)
+    [optimiser]    population_size, max_generations, tol, polish (optional)
+    [paper]        the published values (only the packaged paper studies print them)
+
+A study that lists only some suspensions or directions runs those. Every problem is a
+one-line :class:`~platform_suspension.errors.InputError` naming the key and the fix.
 """
 
 from __future__ import annotations
@@ -10,88 +24,64 @@ from __future__ import annotations
 import math
 import os
 import tomllib
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from types import MappingProxyType
 from typing import Mapping
 
 from ..errors import InputError
 from ..optimization import DesignVariable, DifferentialEvolution, Termination, validate_weight
+from ..platforms import MODEL_VARIABLES, MR_MODELS, PLATFORMS, Direction, SuspensionCase
 
-#: Suspension names of the study, in the order of its tables.
-SUSPENSIONS = ("passive", "skyhook", "mr")
-#: Directions of the two-unit platform.
-DIRECTIONS = ("x", "y")
-#: Models a study case may name (keys of ``platform_suspension.models.SUSPENSION_TYPES``)
-#: and their design variables, in order.
-MODEL_VARIABLES = {
-    "passive": ("k", "c"),
-    "skyhook": ("k", "c_sky"),
-    "mr-bouc-wen": ("k", "command"),
-    "mr-lugre": ("k", "command"),
-}
-
-#: Folder of the packaged study definitions.
+#: Folder of the packaged study files (the paper's studies).
 DATA_DIR = Path(__file__).with_name("data")
-_FILES = {"two-unit": "two_unit.toml"}
+#: The paper's studies, by name: the files ``reproduce`` runs.
+PAPER_STUDIES = {"two-unit": "two_unit.toml", "plate-3dof": "plate_3dof.toml"}
+
+_SECTIONS = ("study", "excitation", "platform", "directions", "suspensions", "optimiser", "paper")
+_STUDY_KEYS = ("name", "title", "citation", "platform", "weight", "integration_time_s", "window_start_s",
+               "weighting", "total_value_factors", "compare_with")
+_EXCITATION_KEYS = ("record", "fs", "units")
+_DIRECTION_KEYS = ("mass_kg", "springs", "part", "record_axis")
+_OPTIMISER_KEYS = ("population_size", "max_generations", "tol", "polish")
 
 
 @dataclass(frozen=True)
-class Direction:
-    """One unit of the platform.
+class ExcitationSource:
+    """Where a study's excitation comes from.
 
     Attributes
     ----------
-    name : str
-        ``"x"`` or ``"y"``.
-    part : str
-        Which part moves (``"lower part"``, ``"upper part"``).
-    mass_kg : float
-        Moving mass [kg].
-    record_axis : str
-        Axis of the excitation record that drives it.
+    record : str
+        ``"default"`` (the embedded synthetic cabin record) or a path (absolute, or made
+        absolute from the study file's folder).
+    fs : float or None
+        Sampling rate of a file that does not state it [1/s].
+    units : str or None
+        Unit of acceleration columns without a unit tag.
     """
 
-    name: str
-    part: str
-    mass_kg: float
-    record_axis: str
-
-
-@dataclass(frozen=True)
-class CaseDefinition:
-    """One optimisation case: a suspension type in one direction.
-
-    Attributes
-    ----------
-    suspension : str
-        The study's name: ``"passive"``, ``"skyhook"`` or ``"mr"``.
-    direction : str
-        ``"x"`` or ``"y"``.
-    model : str
-        Model realising it: ``"passive"``, ``"skyhook"``, ``"mr-bouc-wen"``, ``"mr-lugre"``.
-    variables : tuple of DesignVariable
-        Design variables with their search intervals.
-    """
-
-    suspension: str
-    direction: str
-    model: str
-    variables: tuple[DesignVariable, ...]
+    record: str = "default"
+    fs: float | None = None
+    units: str | None = None
 
     @property
-    def label(self) -> str:
-        return f"{self.suspension} {self.direction}"
+    def is_default(self) -> bool:
+        return self.record == "default"
 
 
 @dataclass(frozen=True)
 class StudyDefinition:
-    """A study: its platform, evaluation settings, cases and the paper's reported values.
+    """A study: its platform, evaluation settings, suspensions and search intervals.
 
     Attributes
     ----------
-    variant : str
-        Name of the platform variant (``"two-unit"``).
+    name : str
+        Name of the study (also the stem of its output files).
+    platform_name : str
+        ``"two-unit"`` or ``"plate-3dof"`` (a key of :data:`~platform_suspension.platforms.PLATFORMS`).
+    platform : TwoUnitPlatform or PlatePlatform
+        The platform object.
     title, citation : str
         What it is and where it comes from.
     weight : float
@@ -104,76 +94,95 @@ class StudyDefinition:
         ISO 2631-1 weighting of the accelerations (``"Wd"``).
     total_value_factors : str
         Multiplying factors of the total value (``"comfort"``).
+    excitation : ExcitationSource
     directions : Mapping[str, Direction]
-        The units.
-    cases : tuple of CaseDefinition
-        The cases in table order (suspension-major, then direction).
-    paper : Mapping
-        The paper's reported values (section ``[paper]`` of the file).
+    cases : tuple of SuspensionCase
+        In file order (suspension-major, then direction).
     algorithm : DifferentialEvolution
-        Optimiser settings of the reproduction (section ``[optimiser]``).
     termination : Termination
-        Its stopping criteria.
+    paper : Mapping
+        The ``[paper]`` section (printed only for a packaged paper study on the default record).
+    compare_with : str or None
+        Path of a study to compare with (the plate study: the two-unit one).
     path : str
-        File the definition was read from.
+        The file it was read from.
     """
 
-    variant: str
-    title: str
-    citation: str
-    weight: float
-    integration_time_s: float
-    window_start_s: float
-    weighting: str
-    total_value_factors: str
-    directions: Mapping[str, Direction]
-    cases: tuple[CaseDefinition, ...]
-    paper: Mapping
+    name: str
+    platform_name: str
+    platform: object = field(repr=False, compare=False)
+    title: str = ""
+    citation: str = ""
+    weight: float = 0.9
+    integration_time_s: float = 20.0
+    window_start_s: float = 0.0
+    weighting: str = "Wd"
+    total_value_factors: str = "comfort"
+    excitation: ExcitationSource = field(default_factory=ExcitationSource)
+    directions: Mapping[str, Direction] = field(default_factory=dict)
+    cases: tuple[SuspensionCase, ...] = ()
     algorithm: DifferentialEvolution = field(default_factory=DifferentialEvolution)
     termination: Termination = field(default_factory=Termination)
+    paper: Mapping = field(default_factory=dict, repr=False)
+    compare_with: str | None = None
     path: str = field(default="", compare=False)
 
-    def case(self, suspension: str, direction: str) -> CaseDefinition:
-        """The case of one suspension name in one direction."""
+    @property
+    def variant(self) -> str:
+        """The study's name (the key of its results, e.g. ``"two-unit"``)."""
+        return self.name
+
+    @property
+    def packaged(self) -> bool:
+        """True for the paper studies shipped in ``study/data`` (only they carry paper values)."""
+        try:
+            p = Path(self.path).resolve()
+        except (OSError, ValueError):
+            return False
+        return p.parent == DATA_DIR.resolve() and p.name in PAPER_STUDIES.values()
+
+    def case(self, suspension: str, direction: str) -> SuspensionCase:
+        """The case of one suspension in one direction."""
         for c in self.cases:
             if c.suspension == suspension and c.direction == direction:
                 return c
-        names = sorted({c.suspension for c in self.cases})
-        raise InputError(
-            f"unknown suspension {suspension!r} in direction {direction!r}; choose one of {', '.join(names)} "
-            f"and a direction among {', '.join(self.directions)}"
-        )
+        raise InputError(f"the study has no suspension {suspension!r} in direction {direction!r}; it has "
+                         + ", ".join(c.label for c in self.cases))
 
-    def paper_value(self, suspension: str, direction: str, key: str):
-        """A value the paper reports, or None if it reports none."""
-        return self.paper.get(suspension, {}).get(direction, {}).get(key)
+    def with_case(self, case: SuspensionCase) -> "StudyDefinition":
+        """A copy with one case replaced (same suspension and direction)."""
+        self.case(case.suspension, case.direction)
+        cases = tuple(case if (c.suspension, c.direction) == (case.suspension, case.direction) else c
+                      for c in self.cases)
+        return replace(self, cases=cases)
 
     @property
     def suspension_names(self) -> tuple[str, ...]:
-        seen = []
+        seen: list[str] = []
         for c in self.cases:
             if c.suspension not in seen:
                 seen.append(c.suspension)
         return tuple(seen)
 
-
-def study_file(variant: str = "two-unit") -> Path:
-    """Path of the packaged definition file of a variant."""
-    if variant not in _FILES:
-        raise InputError(f"no study definition for variant {variant!r}; choose one of {', '.join(_FILES)}")
-    return DATA_DIR / _FILES[variant]
+    def paper_value(self, suspension: str, direction: str, key: str):
+        """A value the paper reports, or None."""
+        return self.paper.get(suspension, {}).get(direction, {}).get(key)
 
 
-def load_study(path=None, variant: str = "two-unit") -> StudyDefinition:
-    """Read a study definition (default: the packaged two-unit study).
+def paper_study_file(name: str = "two-unit") -> Path:
+    """Path of a packaged paper study (``"two-unit"`` or ``"plate-3dof"``)."""
+    if name not in PAPER_STUDIES:
+        raise InputError(f"no packaged study {name!r}; choose one of {', '.join(PAPER_STUDIES)}")
+    return DATA_DIR / PAPER_STUDIES[name]
+
+
+def load_study(path=None) -> StudyDefinition:
+    """Read a study file (default: the packaged two-unit paper study).
 
     Parameters
     ----------
     path : str or os.PathLike, optional
-        A TOML file in the format of ``study/data/two_unit.toml``; default the packaged file
-        of `variant`.
-    variant : str, default "two-unit"
-        Which packaged definition to read when `path` is None.
+        A study TOML file, or the name of a packaged study (``"two-unit"``, ``"plate-3dof"``).
 
     Returns
     -------
@@ -182,69 +191,84 @@ def load_study(path=None, variant: str = "two-unit") -> StudyDefinition:
     Raises
     ------
     InputError
-        Missing or malformed file, unknown suspension or model, bad interval, weight outside
-        (0, 1), non-positive mass or integration time.
+        Missing or malformed file; unknown section or key; unknown platform, model or
+        parameter set; missing interval; lower >= upper; weight outside (0, 1);
+        non-positive mass or integration time.
     """
-    p = study_file(variant) if path is None else Path(os.fspath(path))
+    if path is None:
+        p = paper_study_file("two-unit")
+    elif isinstance(path, str) and path in PAPER_STUDIES:
+        p = paper_study_file(path)
+    else:
+        p = Path(os.fspath(path))
     if not p.is_file():
-        raise InputError(f"study definition {str(p)!r} does not exist; check the path")
+        raise InputError(f"study file {str(p)!r} does not exist; check the path or write one with "
+                         "`platform-suspension study init FILE.toml`")
     try:
-        with p.open("rb") as fh:
-            doc = tomllib.load(fh)
+        doc = tomllib.loads(p.read_text(encoding="utf-8"))
     except tomllib.TOMLDecodeError as exc:
-        raise InputError(f"study definition {p.name} is not valid TOML ({exc}); fix the file") from None
-    where = f"study definition {p.name}"
+        raise InputError(f"study file {p.name} is not valid TOML ({exc}); fix the file") from None
+    except UnicodeDecodeError:
+        raise InputError(f"study file {p.name} is not UTF-8 text; save it as UTF-8") from None
+    return parse_study(doc, p)
 
-    def need(mapping, key, what=None):
+
+def parse_study(doc: Mapping, path: Path) -> StudyDefinition:
+    """A :class:`StudyDefinition` from a parsed TOML document read from `path`."""
+    where = f"study file {path.name}"
+    _no_unknown(doc, _SECTIONS, where, "section", prefix="[", suffix="]")
+
+    def table(mapping, key, label):
+        value = mapping.get(key, {})
+        if not isinstance(value, Mapping):
+            raise InputError(f"{where}: {label} must be a table; write it as [{label}]")
+        return value
+
+    study = table(doc, "study", "study")
+    if not study:
+        raise InputError(f"{where}: missing [study] section; add name, platform, weight, integration_time_s, "
+                         "window_start_s")
+    _no_unknown(study, _STUDY_KEYS, where, "key", prefix="[study].")
+
+    def need(mapping, key, label):
         if key not in mapping:
-            raise InputError(f"{where}: missing {what or key!r}; add it")
+            raise InputError(f"{where}: missing {label}; add it")
         return mapping[key]
 
-    def positive(value, what):
-        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or value <= 0:
-            raise InputError(f"{where}: {what} must be a positive number, got {value!r}; fix the file")
+    def number(value, label, *, positive=True):
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
+            raise InputError(f"{where}: {label} must be a number, got {value!r}; fix the file")
+        if positive and value <= 0:
+            raise InputError(f"{where}: {label} must be positive, got {value!r}; fix the file")
+        if not positive and value < 0:
+            raise InputError(f"{where}: {label} must be >= 0, got {value!r}; fix the file")
         return float(value)
 
-    weight = validate_weight(need(doc, "weight"))
-    T = positive(need(doc, "integration_time_s"), "integration_time_s")
-    start = need(doc, "window_start_s")
-    if isinstance(start, bool) or not isinstance(start, (int, float)) or not math.isfinite(start) or start < 0:
-        raise InputError(f"{where}: window_start_s must be >= 0, got {start!r}; fix the file")
+    name = str(need(study, "name", "[study].name"))
+    platform_name = str(need(study, "platform", "[study].platform"))
+    if platform_name not in PLATFORMS:
+        raise InputError(f"{where}: unknown platform {platform_name!r} in [study].platform; "
+                         f"choose one of {', '.join(PLATFORMS)}")
+    try:
+        weight = validate_weight(need(study, "weight", "[study].weight"))
+    except InputError as exc:
+        raise InputError(f"{where}: [study].weight: {exc}") from None
+    T = number(need(study, "integration_time_s", "[study].integration_time_s"), "[study].integration_time_s")
+    start = number(need(study, "window_start_s", "[study].window_start_s"), "[study].window_start_s", positive=False)
 
-    directions = {}
-    for name, d in need(doc, "directions").items():
-        if name not in DIRECTIONS:
-            raise InputError(f"{where}: unknown direction {name!r}; directions are {', '.join(DIRECTIONS)}")
-        directions[name] = Direction(name, str(d.get("part", "")), positive(need(d, "mass_kg", f"directions.{name}.mass_kg"),
-                                                                        f"directions.{name}.mass_kg"),
-                                     str(need(d, "record_axis", f"directions.{name}.record_axis")))
+    platform_cls = PLATFORMS[platform_name]
+    options = table(doc, "platform", "platform")
+    if platform_cls.options:
+        platform = platform_cls.from_options(options, where, base_dir=path.parent)
+    else:
+        platform = platform_cls.from_options(options, where)
 
-    models = need(doc, "suspensions")
-    intervals = need(doc, "intervals")
-    units = doc.get("units", {})
-    cases = []
-    for suspension in models:
-        if suspension not in SUSPENSIONS:
-            raise InputError(f"{where}: unknown suspension {suspension!r}; the study's are {', '.join(SUSPENSIONS)}")
-        for direction in directions:
-            model = need(models[suspension], direction, f"suspensions.{suspension}.{direction}")
-            if model not in MODEL_VARIABLES:
-                raise InputError(f"{where}: unknown model {model!r} for {suspension} {direction}; "
-                                 f"choose one of {', '.join(MODEL_VARIABLES)}")
-            box = need(intervals.get(suspension, {}), direction, f"intervals.{suspension}.{direction}")
-            variables = []
-            for var in MODEL_VARIABLES[model]:
-                bounds = need(box, var, f"intervals.{suspension}.{direction}.{var}")
-                if not isinstance(bounds, list) or len(bounds) != 2:
-                    raise InputError(f"{where}: intervals.{suspension}.{direction}.{var} must be [lower, upper]; fix the file")
-                variables.append(DesignVariable(var, bounds[0], bounds[1], str(units.get(var, ""))))
-            extra = sorted(set(box) - set(MODEL_VARIABLES[model]))
-            if extra:
-                raise InputError(f"{where}: intervals.{suspension}.{direction} has unknown variable {extra[0]!r}; "
-                                 f"{model} takes {', '.join(MODEL_VARIABLES[model])}")
-            cases.append(CaseDefinition(suspension, direction, model, tuple(variables)))
+    excitation = _excitation(table(doc, "excitation", "excitation"), path, where, number)
+    directions = _directions(table(doc, "directions", "directions"), platform, where, number)
+    cases = _cases(table(doc, "suspensions", "suspensions"), directions, where, path.parent)
 
-    opt = doc.get("optimiser", {})
+    opt = table(doc, "optimiser", "optimiser")
+    _no_unknown(opt, _OPTIMISER_KEYS, where, "key", prefix="[optimiser].")
     try:
         algorithm = DifferentialEvolution(population_size=opt.get("population_size", 10),
                                           polish=bool(opt.get("polish", True)))
@@ -252,19 +276,133 @@ def load_study(path=None, variant: str = "two-unit") -> StudyDefinition:
     except InputError as exc:
         raise InputError(f"{where}: [optimiser]: {exc}") from None
 
-    return StudyDefinition(
-        variant=str(doc.get("variant", variant)),
-        title=str(doc.get("title", "")),
-        citation=str(doc.get("citation", "")),
-        weight=weight,
-        integration_time_s=T,
-        window_start_s=float(start),
-        weighting=str(doc.get("weighting", "Wd")),
-        total_value_factors=str(doc.get("total_value_factors", "comfort")),
-        directions=MappingProxyType(directions),
-        cases=tuple(cases),
-        paper=MappingProxyType(dict(doc.get("paper", {}))),
-        algorithm=algorithm,
-        termination=termination,
-        path=str(p),
+    compare_with = study.get("compare_with")
+    if compare_with is not None:
+        target = Path(os.fspath(path.parent / str(compare_with)))
+        if not target.is_file():
+            raise InputError(f"{where}: [study].compare_with {str(compare_with)!r} not found; give a study file "
+                             "path relative to this file")
+        compare_with = str(target)
+
+    definition = StudyDefinition(
+        name=name, platform_name=platform_name, platform=platform, title=str(study.get("title", "")),
+        citation=str(study.get("citation", "")), weight=weight, integration_time_s=T, window_start_s=start,
+        weighting=str(study.get("weighting", "Wd")), total_value_factors=str(study.get("total_value_factors", "comfort")),
+        excitation=excitation, directions=MappingProxyType(directions), cases=cases, algorithm=algorithm,
+        termination=termination, paper=MappingProxyType(dict(doc.get("paper", {}))), compare_with=compare_with,
+        path=str(path),
     )
+    platform.validate(definition, where)
+    return definition
+
+
+def _no_unknown(mapping: Mapping, allowed, where: str, what: str, *, prefix: str = "", suffix: str = "") -> None:
+    extra = [k for k in mapping if k not in allowed]
+    if extra:
+        raise InputError(f"{where}: unknown {what} {prefix}{extra[0]}{suffix}; allowed: {', '.join(allowed)}")
+
+
+def _excitation(table: Mapping, path: Path, where: str, number) -> ExcitationSource:
+    _no_unknown(table, _EXCITATION_KEYS, where, "key", prefix="[excitation].")
+    record = str(table.get("record", "default"))
+    fs = table.get("fs")
+    fs = None if fs is None else number(fs, "[excitation].fs")
+    units = table.get("units")
+    if record == "default":
+        if fs is not None or units is not None:
+            raise InputError(f"{where}: [excitation].fs / units apply to a record file only; "
+                             "drop them or give record = \"path/to/record.csv\"")
+        return ExcitationSource()
+    p = Path(record)
+    if not p.is_absolute():
+        p = path.parent / p
+    if not p.is_file():
+        raise InputError(f"{where}: [excitation].record {record!r} not found (looked for {str(p)!r}); "
+                         "give a path relative to the study file, or \"default\"")
+    return ExcitationSource(str(p), fs, None if units is None else str(units))
+
+
+def _directions(table: Mapping, platform, where: str, number) -> dict[str, Direction]:
+    if not table:
+        raise InputError(f"{where}: missing [directions.x] / [directions.y]; add at least one direction")
+    out = {}
+    for name, d in table.items():
+        if name not in platform.directions:
+            raise InputError(f"{where}: unknown direction [directions.{name}]; the {platform.name} platform has "
+                             f"{', '.join(platform.directions)}")
+        if not isinstance(d, Mapping):
+            raise InputError(f"{where}: [directions.{name}] must be a table; write it as [directions.{name}]")
+        _no_unknown(d, _DIRECTION_KEYS, where, "key", prefix=f"[directions.{name}].")
+        mass = d.get("mass_kg")
+        mass = None if mass is None else number(mass, f"[directions.{name}].mass_kg")
+        springs = d.get("springs", 4)
+        if isinstance(springs, bool) or not isinstance(springs, int) or springs < 1:
+            raise InputError(f"{where}: [directions.{name}].springs must be a positive integer, got {springs!r}; "
+                             "give the number of springs of stiffness k (the study: 4)")
+        out[name] = Direction(name, mass, int(springs), str(d.get("part", "")), str(d.get("record_axis", name)))
+    return out
+
+
+def _cases(table: Mapping, directions: Mapping, where: str, base_dir: Path) -> tuple[SuspensionCase, ...]:
+    from ..models import available_parameter_sets
+
+    if not table:
+        raise InputError(f"{where}: no [suspensions.NAME.DIRECTION] table; add e.g. [suspensions.passive.x] "
+                         "with model = \"passive\", k = [lo, hi], c = [lo, hi]")
+    cases = []
+    for suspension, per in table.items():
+        if not isinstance(per, Mapping) or not per:
+            raise InputError(f"{where}: [suspensions.{suspension}] needs a table per direction, e.g. "
+                             f"[suspensions.{suspension}.x]")
+        for direction, spec in per.items():
+            label = f"[suspensions.{suspension}.{direction}]"
+            if direction not in directions:
+                raise InputError(f"{where}: {label}: no [directions.{direction}] in the study; add it or remove "
+                                 "the table")
+            if not isinstance(spec, Mapping):
+                raise InputError(f"{where}: {label} must be a table with model and intervals")
+            model = spec.get("model")
+            if model is None:
+                raise InputError(f"{where}: missing {label}.model; choose one of {', '.join(MODEL_VARIABLES)}")
+            if model not in MODEL_VARIABLES:
+                raise InputError(f"{where}: unknown model {model!r} in {label}; choose one of "
+                                 f"{', '.join(MODEL_VARIABLES)}")
+            names = MODEL_VARIABLES[model]
+            allowed = ("model",) + names + (("parameter_set", "force_scale") if model in MR_MODELS else ())
+            extra = [k for k in spec if k not in allowed]
+            if extra:
+                hint = (" (a damper parameter set applies to an MR model only)"
+                        if extra[0] in ("parameter_set", "force_scale") else "")
+                raise InputError(f"{where}: unknown key {label}.{extra[0]}{hint}; {model} takes "
+                                 f"{', '.join(allowed[1:])}")
+            variables = []
+            for var in names:
+                if var not in spec:
+                    raise InputError(f"{where}: missing interval {label}.{var}; add {var} = [lower, upper]")
+                bounds = spec[var]
+                if not isinstance(bounds, list) or len(bounds) != 2:
+                    raise InputError(f"{where}: {label}.{var} must be [lower, upper], got {bounds!r}; fix the file")
+                try:
+                    variables.append(DesignVariable(var, bounds[0], bounds[1]))
+                except InputError as exc:
+                    raise InputError(f"{where}: {label}.{var}: {exc}") from None
+            pset = spec.get("parameter_set")
+            if pset is not None:
+                pset = str(pset)
+                if Path(pset).suffix:
+                    p = Path(pset) if Path(pset).is_absolute() else base_dir / pset
+                    if not p.is_file():
+                        raise InputError(f"{where}: {label}.parameter_set file {str(p)!r} not found; give a path "
+                                         "relative to the study file or a packaged set name")
+                    pset = str(p)
+                elif pset not in available_parameter_sets():
+                    raise InputError(f"{where}: unknown parameter set {pset!r} in {label}.parameter_set; choose one "
+                                     f"of {', '.join(available_parameter_sets())} or give a path to a set file")
+            scale = spec.get("force_scale")
+            if scale is not None:
+                if isinstance(scale, bool) or not isinstance(scale, (int, float)) or not (math.isfinite(scale)
+                                                                                        and scale > 0):
+                    raise InputError(f"{where}: {label}.force_scale must be a positive number, got {scale!r}")
+                scale = float(scale)
+            cases.append(SuspensionCase(str(suspension), direction, model, tuple(variables), pset, scale))
+    return tuple(cases)

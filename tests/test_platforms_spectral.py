@@ -5,7 +5,7 @@ import pytest
 from scipy.integrate import quad
 
 from platform_suspension.iso2631 import weighting_response
-from platform_suspension.optimization.spectral import (
+from platform_suspension.platforms.spectral import (
     SpectralPassiveMetrics, one_sided_power, passive_unit_response, passive_unit_spectral_metrics)
 
 M, K_SPRING, C = 220.0, 4000.0, 1000.0
@@ -67,7 +67,8 @@ def test_simulated_passive_unit_matches_the_analytic_spectral_integrals():
     m = simulate_batch(Passive(4000.0, 1000.0), designs, M, record.axis("x"), seconds)
     # The periodic steady state of the realised record (discrete spectral lines): the run starts
     # at rest, so only a short transient separates the two.
-    a_lines, d_lines = SpectralPassiveMetrics(M, record.axis("x").acceleration, fs)(designs)
+    lines = SpectralPassiveMetrics(M, record.axis("x").acceleration, fs)(designs)
+    a_lines, d_lines = lines["f_acc"], lines["f_disp"]
     np.testing.assert_allclose(m.weighted_rms_acceleration, a_lines, rtol=3e-3)
     np.testing.assert_allclose(m.rms_relative_displacement, d_lines, rtol=3e-3)
     for i in range(2):
@@ -91,6 +92,10 @@ def test_simulated_passive_unit_matches_the_analytic_spectral_integrals():
 def test_metrics_function_reads_a_batch_of_designs():
     acc = _flat_noise(400.0, 20.0, 1.0, 30.0, 1e-3, seed=2)
     met = SpectralPassiveMetrics(M, acc, 400.0)
-    a, d = met({"k": np.array([3000.0, 6000.0]), "c": np.array([500.0, 500.0])})
+    m = met({"k": np.array([3000.0, 6000.0]), "c": np.array([500.0, 500.0])})
+    a, d = m["f_acc"], m["f_disp"]
     assert a.shape == d.shape == (2,)
     assert d[1] < d[0]  # a stiffer spring travels less
+    # The same batch as an array (columns k, c), as a Problem hands it over.
+    again = met(np.array([[3000.0, 500.0], [6000.0, 500.0]]))
+    np.testing.assert_array_equal(again["f_disp"], d)

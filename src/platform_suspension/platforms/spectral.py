@@ -9,8 +9,8 @@ acceleration a = u'' with one-sided power spectrum G_a(f), the two metrics of Eq
 (w = 2 pi f; T maps base to platform absolute acceleration, H_r base acceleration to
 relative displacement r = x - u). Evaluated on the discrete spectrum of a record window, the
 integrals are the metrics of the window's periodic steady state: no simulation, so a batch
-of designs costs microseconds. The optimisation layer uses this to test itself against an
-exact objective; the excitation calibration uses it to fit the spectrum fast.
+of designs costs microseconds. The optimisation tests use this as an exact objective; the
+excitation calibration uses it to fit the spectrum fast.
 """
 
 from __future__ import annotations
@@ -133,7 +133,7 @@ def passive_unit_spectral_metrics(k, c, mass, frequency, power, weighting="Wd"):
 
 
 class SpectralPassiveMetrics:
-    """Metrics function of the passive unit on one acceleration window, for a ``Problem``.
+    """Evaluation function of the passive unit on one acceleration window, for a ``Problem``.
 
     Parameters
     ----------
@@ -148,9 +148,12 @@ class SpectralPassiveMetrics:
 
     Notes
     -----
-    Calling it with ``{"k": ..., "c": ...}`` returns ``(f_acc, f_disp)``, the periodic
-    steady-state metrics of the window (see the module docstring).
+    Calling it with a batch ``X`` of shape (n, 2), columns (k, c), or with ``{"k": ...,
+    "c": ...}`` returns ``{"f_acc": ..., "f_disp": ...}``, the periodic steady-state metrics
+    of the window (see the module docstring).
     """
+
+    objectives = ("f_acc", "f_disp")
 
     def __init__(self, mass: float, acceleration, fs: float, weighting: str = "Wd") -> None:
         if not (np.isfinite(mass) and mass > 0):
@@ -159,9 +162,55 @@ class SpectralPassiveMetrics:
         self.weighting = weighting
         self.frequency, self.power = one_sided_power(acceleration, fs)
 
-    def __call__(self, designs: Mapping[str, np.ndarray]):
+    def __call__(self, designs) -> dict[str, np.ndarray]:
+        if not isinstance(designs, Mapping):
+            X = np.atleast_2d(np.asarray(designs, dtype=float))
+            designs = {"k": np.ascontiguousarray(X[:, 0]), "c": np.ascontiguousarray(X[:, 1])}
         missing = {"k", "c"} - set(designs)
         if missing:
             raise InputError(f"the passive unit needs design variables k and c; missing {', '.join(sorted(missing))}")
-        return passive_unit_spectral_metrics(designs["k"], designs["c"], self.mass, self.frequency,
-                                             self.power, self.weighting)
+        f_acc, f_disp = passive_unit_spectral_metrics(designs["k"], designs["c"], self.mass, self.frequency,
+                                                      self.power, self.weighting)
+        return {"f_acc": f_acc, "f_disp": f_disp}
+
+
+def displacement_ratio_bound(k: float, c: float, mass: float, *, weighting: str = "Wd",
+                             band_hz: tuple[float, float] = (1.0, 200.0)) -> tuple[float, float]:
+    r"""Least possible f_disp / f_acc of a passive design, whatever the base spectrum.
+
+    For the passive unit (Eq. 1-2) driven by base acceleration with one-sided spectrum G(f),
+    :math:`f_{acc}^2 = \int |W T|^2 G\,df` and :math:`f_{disp}^2 = \int |H_r|^2 G\,df`, and
+    :math:`|H_r|^2 / |W T|^2 = m^2 / (|W|^2 |4k + j\omega c|^2)`. Hence
+
+    .. math:: \frac{f_{disp}}{f_{acc}} \ge \min_f \frac{m}{|W(f)|\,|4k + j 2\pi f c|}
+
+    over the band the spectrum occupies (above the 1 Hz high-pass of the record pipeline,
+    below fs/2).
+
+    Parameters
+    ----------
+    k, c : float
+        Spring stiffness (one of four) [N/m] and damping [N s/m].
+    mass : float
+        Moving mass [kg].
+    weighting : str, default "Wd"
+        Weighting of f_acc.
+    band_hz : (float, float), default (1, 200)
+        Band of the spectrum [Hz].
+
+    Returns
+    -------
+    ratio : float
+        The bound [m / (m/s^2)] = [s^2].
+    frequency : float
+        Frequency where it is reached [Hz] (a spectrum concentrated there attains it).
+
+    References
+    ----------
+    .. [1] The study, Eq. 1-2, 28-29.
+    """
+    f = np.geomspace(band_hz[0], band_hz[1], 20001)
+    t, h = passive_unit_response(f, k, c, mass)
+    ratio = np.abs(h) / (np.abs(weighting_response(weighting, f)) * np.abs(t))
+    i = int(np.argmin(ratio))
+    return float(ratio[i]), float(f[i])

@@ -1,0 +1,49 @@
+"""`platform-suspension study`: write a commented study file, run a study file."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import click
+
+from .outputs import run_and_report
+
+
+@click.group(name="study")
+def study() -> None:
+    """Studies as files: `init` writes a commented template of your machine, `run` runs one.
+
+    A study file names the platform, the masses, the record, and for each suspension and
+    direction the model and the search interval of each design variable; `run` optimises
+    every case (Eq. 27), prints the tables and writes the same outputs as `reproduce`.
+    """
+
+
+@study.command(name="init")
+@click.argument("file", type=click.Path(dir_okay=False, path_type=Path))
+@click.option("--force", is_flag=True, help="Overwrite FILE if it exists.")
+def init(file: Path, force: bool) -> None:
+    """Write a commented study template to FILE (a .toml file)."""
+    from ..study import write_template
+
+    path = write_template(file, force=force)
+    click.echo(f"wrote {path}; edit it, then run `platform-suspension study run {path}`")
+
+
+@study.command(name="run")
+@click.argument("file", type=click.Path(dir_okay=False, path_type=Path))
+@click.option("--out", "out_dir", type=click.Path(file_okay=False, path_type=Path), default=None,
+              help="Folder for the JSON, the CSV of Table 1 and the figures (created if missing).")
+@click.option("--json", "json_file", type=click.Path(dir_okay=False, path_type=Path), default=None,
+              help="Also write the study's JSON document to FILE.")
+@click.option("--seed", type=int, default=0, show_default=True,
+              help="Optimiser seed; the same seed gives bit-identical results.")
+@click.option("--no-figures", is_flag=True, help="Skip the figures (with --out).")
+@click.option("--quiet", "-q", is_flag=True, help="No progress bars.")
+def run(file: Path, out_dir, json_file, seed, no_figures, quiet) -> None:
+    """Run the study FILE: optimise its cases and print its tables."""
+    from ..study import load_study
+
+    definition = load_study(file)
+    run_and_report([definition], out_dir=out_dir, json_file=json_file, seed=seed, figures=not no_figures,
+                   quiet=quiet)

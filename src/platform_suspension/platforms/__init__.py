@@ -1,0 +1,34 @@
+"""Platforms: what a design means on each platform and how a batch of designs is evaluated.
+
+:data:`PLATFORMS` maps a study's ``platform`` name to its class; each class builds itself
+from the study's ``[platform]`` table (``from_options``), turns the study's cases into
+:class:`~platform_suspension.optimization.Problem` objects (objective arrays for a batch of
+designs, through ``simulate_batch`` / ``simulate_plate_batch``) and an optimum into the
+numbers and time histories a report needs (through ``simulate`` / ``simulate_plate``).
+A new platform is one module here and one entry in :data:`PLATFORMS`.
+"""
+
+from .base import (
+    MODEL_VARIABLES,
+    MR_MODELS,
+    OBJECTIVES,
+    VARIABLE_UNITS,
+    CaseOutcome,
+    Direction,
+    History,
+    OptimisationUnit,
+    OptimumRun,
+    SuspensionCase,
+)
+from .plate import OBJECTIVE_NOTE as PLATE_OBJECTIVE_NOTE
+from .plate import PlateEvaluation, PlatePlatform, direction_view
+from .two_unit import TwoUnitEvaluation, TwoUnitPlatform
+
+#: Platform name (the study file's ``[study] platform``) -> platform class.
+PLATFORMS = {"two-unit": TwoUnitPlatform, "plate-3dof": PlatePlatform}
+
+__all__ = [
+    "CaseOutcome", "Direction", "History", "MODEL_VARIABLES", "MR_MODELS", "OBJECTIVES", "OptimisationUnit",
+    "OptimumRun", "PLATE_OBJECTIVE_NOTE", "PLATFORMS", "PlateEvaluation", "PlatePlatform", "SuspensionCase",
+    "TwoUnitEvaluation", "TwoUnitPlatform", "VARIABLE_UNITS", "direction_view",
+]

@@ -1,0 +1,138 @@
+"""A user's own machine as a study file, end to end through the command line."""
+
+import json
+
+import pytest
+
+from platform_suspension.cli import main
+
+#: A user's platform: other masses and intervals, three springs in x, only passive and MR in x,
+#: a short window and a small search so the test runs in seconds.
+USER_STUDY = """
+[study]
+name = "loader-seat"
+platform = "two-unit"
+weight = 0.8
+integration_time_s = 4.0
+window_start_s = 5.0
+
+[excitation]
+record = "default"
+
+[directions.x]
+mass_kg = 140.0
+springs = 3
+
+[suspensions.passive.x]
+model = "passive"
+k = [2000.0, 9000.0]
+c = [100.0, 3000.0]
+
+[suspensions.mr.x]
+model = "mr-bouc-wen"
+parameter_set = "spencer_1997_sd1000_calibrated"
+k = [2000.0, 9000.0]
+command = [0.0, 2.0]
+
+[optimiser]
+population_size = 5
+max_generations = 4
+"""
+
+PAPER_NUMBERS = ("0.3063", "0.3361", "0.4547", "4119.7", "3005.4", "6904.5", "27.1", "0.0872")
+
+
+def run(argv, capsys):
+    with pytest.raises(SystemExit) as exit_info:
+        main(argv)
+    out, err = capsys.readouterr()
+    return exit_info.value.code, out, err
+
+
+def _keys(doc):
+    if isinstance(doc, dict):
+        for k, v in doc.items():
+            yield k
+            yield from _keys(v)
+    elif isinstance(doc, list):
+        for v in doc:
+            yield from _keys(v)
+
+
+def test_a_users_study_runs_end_to_end_and_borrows_no_paper_values(tmp_path, capsys):
+    study = tmp_path / "loader.toml"
+    study.write_text(USER_STUDY)
+    out_dir = tmp_path / "out"
+    code, out, err = run(["study", "run", str(study), "--json", str(tmp_path / "r.json"), "--out", str(out_dir),
+                          "--seed", "2", "--quiet"], capsys)
+    assert code == 0, err
+    doc = json.loads((tmp_path / "r.json").read_text())
+    assert doc["variant"] == "loader-seat" and doc["weight"] == 0.8 and doc["integration_time_s"] == 4
+    assert [(c["suspension"], c["direction"]) for c in doc["cases"]] == [("passive", "x"), ("mr", "x")]
+    assert doc["total_values"] == []  # a_V needs x and y
+    assert not any("paper" in k for k in _keys(doc))
+    text = (tmp_path / "r.json").read_text() + out
+    assert not [n for n in PAPER_NUMBERS if n in text.replace(doc["cases"][0]["model"], "")], "paper values leaked"
+    assert "paper" not in out
+    mr, passive = doc["cases"][1], doc["cases"][0]
+    assert mr["intervals"] == {"k": [2000.0, 9000.0], "command": [0.0, 2.0]}
+    assert mr["improvement_percent"] == pytest.approx(
+        100 * (1 - mr["weighted_rms_acceleration_m_s2"] / passive["weighted_rms_acceleration_m_s2"]))
+    assert (out_dir / "table1_loader_seat.csv").is_file()
+    assert sorted(p.name for p in (out_dir / "figures_loader_seat").iterdir()) == [
+        "convergence.png", "excitation.png", "time_histories_x.png"]
+
+
+def test_springs_and_mass_reach_the_simulation(tmp_path):
+    """Three springs of k are 3/4 of the model's four: the same unit as k' = 3k/4 on four springs."""
+    import numpy as np
+
+    from platform_suspension.models import Passive
+    from platform_suspension.simulation import simulate_batch
+    from platform_suspension.study import default_record, load_study
+
+    study = tmp_path / "loader.toml"
+    study.write_text(USER_STUDY)
+    s = load_study(study)
+    unit = s.platform.units(s)[0]
+    problem = s.platform.problem(s, unit, default_record())
+    F = problem.evaluate(np.array([[4000.0, 800.0]]))
+    m = simulate_batch(Passive(3000.0, 800.0), {"k": np.array([3000.0]), "c": np.array([800.0])}, 140.0,
+                       default_record().axis("x"), 4.0, start=5.0)
+    assert F[0, 0] == m.weighted_rms_acceleration[0] and F[0, 1] == m.rms_relative_displacement[0]
+
+
+def test_study_init_writes_a_template_that_parses_and_runs(tmp_path, capsys):
+    path = tmp_path / "mine.toml"
+    code, out, err = run(["study", "init", str(path)], capsys)
+    assert code == 0 and path.is_file() and "study run" in out
+    code, _, err = run(["study", "init", str(path)], capsys)
+    assert code == 2 and "--force" in err and len(err.strip().splitlines()) == 1
+    code, _, _ = run(["study", "init", str(path), "--force"], capsys)
+    assert code == 0
+    # Shrink it to run in seconds; everything else is the template as written.
+    text = path.read_text()
+    for old, new in (("integration_time_s = 20.0", "integration_time_s = 3.0"),
+                     ("population_size = 10", "population_size = 5"), ("max_generations = 60", "max_generations = 2")):
+        assert old in text
+        text = text.replace(old, new)
+    path.write_text(text)
+    code, out, err = run(["study", "run", str(path), "--json", str(tmp_path / "t.json"), "--quiet"], capsys)
+    assert code == 0, err
+    doc = json.loads((tmp_path / "t.json").read_text())
+    assert [t["suspension"] for t in doc["total_values"]] == ["passive", "mr"]
+    assert "paper" not in doc
+
+
+@pytest.mark.parametrize("edit, message", [
+    (("k = [2000.0, 9000.0]", "k = [9000.0, 2000.0]"), "inverted"),
+    (("model = \"passive\"", "model = \"hydraulic\""), "unknown model 'hydraulic'"),
+    (("springs = 3", "springs = 3\nstiffness = 1"), "unknown key [directions.x].stiffness"),
+])
+def test_bad_user_study_exits_2_with_one_line(tmp_path, capsys, edit, message):
+    study = tmp_path / "bad.toml"
+    study.write_text(USER_STUDY.replace(*edit, 1))
+    code, _, err = run(["study", "run", str(study)], capsys)
+    assert code == 2 and "Traceback" not in err
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("error: ") and message in lines[0]
