@@ -7,7 +7,7 @@ OUT    ?= outputs
 # numba's compiled kernels are cached here so later runs start warm.
 export NUMBA_CACHE_DIR := $(CURDIR)/.numba_cache
 
-.PHONY: demo test test-slow bench install clean
+.PHONY: demo test test-fast bench install clean
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -23,9 +23,9 @@ demo: $(STAMP)
 test: $(STAMP)
 	$(BIN)/python -m pytest -q
 
-# The recalibrations (minutes): rerun the stored calibrations and compare.
-test-slow: $(STAMP)
-	$(BIN)/python -m pytest -q -m slow
+# Without the recalibration tests (marked slow).
+test-fast: $(STAMP)
+	$(BIN)/python -m pytest -q -m "not slow"
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_models.py

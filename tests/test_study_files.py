@@ -136,3 +136,18 @@ def test_bad_user_study_exits_2_with_one_line(tmp_path, capsys, edit, message):
     assert code == 2 and "Traceback" not in err
     lines = err.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("error: ") and message in lines[0]
+
+
+def test_a_study_names_its_own_record_file_relative_to_itself(tmp_path, capsys):
+    """[excitation] record is a path beside the study file; the JSON names that record."""
+    from platform_suspension.excitation import excavator_cabin, export_csv
+
+    folder = tmp_path / "machine"
+    folder.mkdir()
+    export_csv(excavator_cabin(duration_s=12.0), folder / "cab.csv")
+    (folder / "s.toml").write_text(USER_STUDY.replace('record = "default"', 'record = "cab.csv"')
+                                   .replace("window_start_s = 5.0", "window_start_s = 4.0"))
+    code, _, err = run(["study", "run", str(folder / "s.toml"), "--json", str(tmp_path / "r.json"), "--quiet"], capsys)
+    assert code == 0, err
+    doc = json.loads((tmp_path / "r.json").read_text())
+    assert doc["excitation"]["duration_s"] == 12 and "paper" not in doc

@@ -1,7 +1,7 @@
 """platform-suspension: passive, semi-active and MR suspensions of operator platforms.
 
-Layers (data flows one way): ``excitation`` -> ``suspensions`` -> ``simulation`` ->
-``iso2631`` -> ``optimization`` -> ``study`` -> ``plots``/``report`` -> ``cli``.
+Layers (imports go one way): ``models``, ``excitation``, ``iso2631``, ``optimization`` (leaves)
+-> ``simulation`` -> ``platforms`` -> ``study`` -> ``report`` -> ``cli``.
 """
 
 from importlib.metadata import PackageNotFoundError, version

@@ -11,6 +11,7 @@ from types import MappingProxyType
 
 import numpy as np
 
+from ..errors import InputError
 from .results import PaperView
 
 #: Case keys whose deviation is a relative difference [%] (the MR command is not compared:
@@ -79,7 +80,7 @@ def _findings(study, result):
             p = paper.get("skyhook", {}).get(d)
             try:
                 c = result.case("skyhook", d)
-            except Exception:
+            except InputError:
                 continue
             if not p:
                 continue
@@ -88,6 +89,10 @@ def _findings(study, result):
                 yield (f"skyhook {d}: the paper's optimum c_sky = {p['c_sky']:g} N s/m lies above our interval's "
                        f"cap of {upper:g} N s/m; the idealised skyhook's metrics fall monotonically with c_sky and "
                        "saturate, so the cap, not a trade-off, decides our row.")
+            elif "c_sky" in p and "c_sky" in c.optimization.at_bound:
+                yield (f"skyhook {d}: our optimum runs to the cap of {upper:g} N s/m, past the paper's "
+                       f"{p['c_sky']:g} N s/m: in Eq. 3-7 both metrics fall monotonically with c_sky, so our model "
+                       "has no interior optimum to match.")
             if "rms_relative_displacement_m" in p and result.record is not None:
                 base = result.record.axis(study.directions[d].record_axis).window(
                     study.window_start_s, study.integration_time_s)
@@ -98,6 +103,17 @@ def _findings(study, result):
                        f"reachable by Eq. 5: as c_sky grows the travel saturates near the cabin floor's own RMS "
                        f"displacement over the window ({base_rms:.5f} m here); ours is "
                        f"{c.rms_relative_displacement_m:.5f} m.")
+        for d in study.directions:
+            p = paper.get("mr", {}).get(d)
+            try:
+                c = result.case("mr", d)
+            except InputError:
+                continue
+            if p and "command" in p and "command" in c.optimization.at_bound:
+                unit = c.units.get("command", "")
+                yield (f"mr {d}: our optimum command sits on the bound of the set's range "
+                       f"({c.parameters['command']:g} {unit}), not at the paper's {p['command']:g} A: with the "
+                       "discrete skyhook, more command lowers f_op in our model across the whole range.")
     elif study.platform_name == "plate-3dof":
         from .definition import load_study
 
@@ -110,7 +126,7 @@ def _findings(study, result):
                     row = result.comparison.row("skyhook")
                     ours = (f"; ours: skyhook a_V {row.a_v_m_s2[1]:.4f} (plate) vs {row.a_v_m_s2[0]:.4f} m/s^2 "
                             "(two-unit), the same ordering as the other suspensions")
-                except Exception:
+                except InputError:
                     ours = ""
             yield (f"semi-active rows: the paper's plate is better than its two-unit platform in passive (a_V "
                    f"{mine['passive']['a_v_m_s2']:g} vs {two['passive']['a_v_m_s2']:g} m/s^2) and much worse in "
