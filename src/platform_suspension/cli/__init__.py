@@ -21,6 +21,7 @@ _COMMANDS = {
     "reproduce": (".reproduce:reproduce", "Optimise the study's cases and print its tables."),
     "damper": (".damper:damper", "MR dampers from test data: predict, identify, sizing."),
     "calibrate": (".calibrate:calibrate", "Rerun the calibrations of the default excitation and MR dampers."),
+    "study": (".study:study", "Write and run a study file of your own machine."),
 }
 
 

@@ -144,7 +144,7 @@ def identify(records, model, out, start_from, validate, train_fraction, seed, no
     """
     from .._io import write_text_atomic
     from ..identification import load_damper_test
-    from ..identification.figures import plot_force_fit
+    from ..report.identification import plot_force_fit
     from ..identification.fit import identified_set_text, identify_damper
     from ..models import load_parameter_set
     from ..report.figures import save_figure
@@ -203,17 +203,21 @@ def sizing(direction, json_path, out_dir, seed, generations, scales, off_state, 
     seeded optimisation of k and the command (the study's intervals, Eq. 27).
     """
     from .._io import write_json_atomic
-    from ..identification.sizing import damper_sizing, plot_sizing
     from ..report.figures import save_figure
+    from ..report.progress import StepBar
+    from ..report.sizing import plot_sizing
+    from ..study.sizing import damper_sizing
 
     if json_path is not None:
         _check_parent(json_path, "--json")
     if out_dir is not None and not out_dir.is_dir():
         raise InputError(f"--out: folder {str(out_dir)!r} does not exist; create it or choose another")
-    study = damper_sizing(direction, seed=seed, max_generations=generations, progress=True,
-                          force_scales=_floats(scales, "--scales"), off_state_factors=_floats(off_state, "--off-state"),
-                          delays_s=None if _floats(delays_ms, "--delays-ms") is None
-                          else tuple(1e-3 * d for d in _floats(delays_ms, "--delays-ms")))
+    with StepBar(f"sizing {direction}") as step:
+        study = damper_sizing(direction, seed=seed, max_generations=generations, progress=step,
+                              force_scales=_floats(scales, "--scales"),
+                              off_state_factors=_floats(off_state, "--off-state"),
+                              delays_s=None if _floats(delays_ms, "--delays-ms") is None
+                              else tuple(1e-3 * d for d in _floats(delays_ms, "--delays-ms")))
     doc = study.to_dict()
     if json_path is None and out_dir is not None:
         json_path = out_dir / f"damper_sizing_{direction}.json"

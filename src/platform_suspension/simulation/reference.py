@@ -3,7 +3,7 @@
 This module integrates the same equations as the compiled engine (study, Eq. 1-26) with an
 adaptive stiff solver from :func:`scipy.integrate.solve_ivp` (LSODA by default, or Radau),
 with the damper laws written out again here from the equations rather than taken from
-:mod:`~platform_suspension.simulation.forces`. It is slow (the on-off law and the |w|, sign
+the damper models of :mod:`platform_suspension.models`. It is slow (the on-off law and the |w|, sign
 terms force small steps; about a second per simulated second) and is not meant for
 production use: it is the check that the compiled scheme solves the study's equations.
 

@@ -9,7 +9,7 @@ states of the stiff solver (the compiled code updates them implicitly per stage)
 damper's skyhook law evaluated continuously inside the right-hand side, so that the solver's
 error control locates each switch (the compiled code holds a law over a sub-step and locates
 its switches by interpolation). Only the damper force laws are shared with the compiled code
-(:mod:`~platform_suspension.simulation.forces`: one definition of each physical model).
+(the damper models of :mod:`platform_suspension.models`: one definition of each physical model).
 
 Shared on purpose, as in the 1-DOF reference: the base motion is the cubic Hermite
 interpolant of the record's displacements and velocities, the run starts at the static

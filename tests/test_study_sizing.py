@@ -1,4 +1,4 @@
-"""Damper sizing on the study's platform (identification/sizing.py): the physics it must show."""
+"""Damper sizing on the study's platform (study/sizing.py): the physics it must show."""
 
 import json
 
@@ -7,7 +7,7 @@ from click.testing import CliRunner
 
 from platform_suspension.cli.damper import damper
 from platform_suspension.errors import InputError
-from platform_suspension.identification.sizing import damper_sizing, default_force_scales
+from platform_suspension.study.sizing import damper_sizing, default_force_scales
 from platform_suspension.models import load_parameter_set
 
 CALIBRATED_X = load_parameter_set("spencer_1997_sd1000_calibrated").force_scale

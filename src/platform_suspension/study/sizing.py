@@ -15,7 +15,7 @@ compared with that of the optimised passive suspension: improvement
 
 The damper model is the reproduction's (Eq. 8-15, Eq. 16-26: no command dynamics) unless a
 delay is swept. Everything the optimiser needs comes from the study's public interfaces;
-this module is the one place that uses them.
+the figure is :func:`platform_suspension.report.sizing.plot_sizing`.
 
 References
 ----------
@@ -172,7 +172,7 @@ def damper_sizing(direction: str = "x", *, force_scales: Sequence[float] | None 
                   off_state_factors: Sequence[float] | None = DEFAULT_OFF_STATE_FACTORS,
                   delays_s: Sequence[float] | None = DEFAULT_DELAYS_S, seed: int = 0,
                   population_size: int = DEFAULT_POPULATION, max_generations: int = DEFAULT_GENERATIONS,
-                  tol: float = DEFAULT_TOL, record=None, progress: bool = False) -> SizingStudy:
+                  tol: float = DEFAULT_TOL, record=None, progress=None) -> SizingStudy:
     """Improvement of the optimised MR suspension over passive against the damper's force size.
 
     Parameters
@@ -191,8 +191,9 @@ def damper_sizing(direction: str = "x", *, force_scales: Sequence[float] | None 
         Search budget of each optimisation (differential evolution, then polish).
     record : Record, optional
         Excitation; default the study's synthetic cabin record.
-    progress : bool
-        Progress bar on standard error.
+    progress : callable, optional
+        ``progress(done, total, description)``, called before each optimisation and at the
+        end (the command line draws a progress bar with it).
 
     Returns
     -------
@@ -207,17 +208,18 @@ def damper_sizing(direction: str = "x", *, force_scales: Sequence[float] | None 
     ----------
     .. [1] The study, Eq. 8-27 and Table 1.
     """
-    from ..excitation import excavator_cabin
     from ..models import SUSPENSION_TYPES, load_parameter_set
-    from ..optimization import DifferentialEvolution, Termination, minimize, suspension_problem
-    from ..study.definition import load_study
-    from ..study.reproduction import optimise_case
+    from ..optimization import DifferentialEvolution, Problem, Termination, WeightedSum, minimize
+    from ..platforms import TwoUnitEvaluation
+    from ..platforms.base import case_variables
+    from .definition import load_study
+    from .driver import default_record, optimise_case
 
     if direction not in SETS:
         raise InputError(f"unknown direction {direction!r}; choose x or y")
     t0 = time.perf_counter()
-    study = load_study()
-    record = excavator_cabin() if record is None else record
+    study = load_study("two-unit")
+    record = default_record() if record is None else record
     parent = load_parameter_set(SETS[direction]["parent"])
     calibrated = load_parameter_set(SETS[direction]["calibrated"]).force_scale / parent.force_scale
     scales = default_force_scales(direction, calibrated) if force_scales is None else tuple(force_scales)
@@ -232,6 +234,7 @@ def damper_sizing(direction: str = "x", *, force_scales: Sequence[float] | None 
             raise InputError(f"command delay must be >= 0 s, got {d!r}")
     algorithm = DifferentialEvolution(population_size=population_size, polish=True)
     termination = Termination(max_generations=max_generations, tol=tol)
+    passive_study = replace(study, algorithm=algorithm, termination=termination)
 
     case = study.case("mr", direction)
     unit = study.directions[direction]
@@ -240,35 +243,32 @@ def damper_sizing(direction: str = "x", *, force_scales: Sequence[float] | None 
     jobs = ([("size", s, 1.0, 0.0) for s in scales]
             + [("off", calibrated, f, 0.0) for f in (off_state_factors or ())]
             + [("delay", calibrated, 1.0, d) for d in (delays_s or ())])
+    total = len(jobs) + 1
+    report = progress if callable(progress) else (lambda done, total, text: None)
 
-    bar = _Bar(progress, len(jobs) + 1)
-    with bar:
-        bar.describe(f"{direction}: passive")
-        passive = optimise_case(study, study.case("passive", direction), record, seed=seed, algorithm=algorithm,
-                                termination=termination, progress=False)
-        a_pass = passive.weighted_rms_acceleration
-        bar.advance()
-        out = {"size": [], "off": [], "delay": []}
-        for kind, scale, off, delay in jobs:
-            bar.describe(f"{direction}: {kind} scale {scale:.3g} off x{off:g} delay {1e3 * delay:g} ms")
-            pset = parent if off == 1.0 else _off_state_set(parent, off)
-            values = {v.name: v.midpoint for v in case.variables}
-            template = cls(**values, parameter_set=pset, force_scale=scale * parent.force_scale, delay=delay)
-            variables = tuple(replace(v, unit=template.command_unit) if v.name == "command" else v
-                              for v in case.variables)
-            problem = suspension_problem(template, variables, unit.mass_kg, base,
-                                         integration_time_s=study.integration_time_s, start_s=study.window_start_s,
-                                         weight=study.weight, weighting=study.weighting,
-                                         name=f"mr {direction} scale {scale:g}")
-            res = minimize(problem, algorithm, termination, seed=seed, progress=False)
-            p = res.parameters
-            out[kind].append(SizingPoint(
-                force_scale=float(scale), improvement_percent=float(100.0 * (1.0 - res.weighted_rms_acceleration / a_pass)),
-                command=float(p["command"]), command_at_bound="command" in res.at_bound, k=float(p["k"]),
-                weighted_rms_acceleration_m_s2=float(res.weighted_rms_acceleration),
-                rms_relative_displacement_m=float(res.rms_relative_displacement), off_state_factor=float(off),
-                delay_s=float(delay)))
-            bar.advance()
+    report(0, total, f"{direction}: passive")
+    passive = optimise_case(passive_study, "passive", direction, record, seed=seed)
+    a_pass = passive.objectives["f_acc"]
+    out = {"size": [], "off": [], "delay": []}
+    for done, (kind, scale, off, delay) in enumerate(jobs, start=1):
+        report(done, total, f"{direction}: {kind} scale {scale:.3g} off x{off:g} delay {1e3 * delay:g} ms")
+        pset = parent if off == 1.0 else _off_state_set(parent, off)
+        values = {v.name: v.midpoint for v in case.variables}
+        template = cls(**values, parameter_set=pset, force_scale=scale * parent.force_scale, delay=delay)
+        variables = case_variables(case, template)
+        evaluation = TwoUnitEvaluation(template, [v.name for v in variables], unit.mass_kg, base,
+                                       study.integration_time_s, start_s=study.window_start_s,
+                                       weighting=study.weighting)
+        problem = Problem(variables, evaluation, objectives=("f_acc", "f_disp"), name=f"mr {direction} scale {scale:g}")
+        res = minimize(problem, algorithm, termination, scalarization=WeightedSum(study.weight), seed=seed)
+        p = res.parameters
+        out[kind].append(SizingPoint(
+            force_scale=float(scale), improvement_percent=float(100.0 * (1.0 - res.objectives["f_acc"] / a_pass)),
+            command=float(p["command"]), command_at_bound="command" in res.at_bound, k=float(p["k"]),
+            weighted_rms_acceleration_m_s2=float(res.objectives["f_acc"]),
+            rms_relative_displacement_m=float(res.objectives["f_disp"]), off_state_factor=float(off),
+            delay_s=float(delay)))
+    report(total, total, f"{direction}: done")
 
     settings = {
         "seed": int(seed), "population_size": int(population_size), "max_generations": int(max_generations),
@@ -281,95 +281,9 @@ def damper_sizing(direction: str = "x", *, force_scales: Sequence[float] | None 
     }
     passive_summary = {"k": float(passive.parameters["k"]), "c": float(passive.parameters["c"]),
                        "weighted_rms_acceleration_m_s2": float(a_pass),
-                       "rms_relative_displacement_m": float(passive.rms_relative_displacement)}
+                       "rms_relative_displacement_m": float(passive.objectives["f_disp"])}
     return SizingStudy(direction=direction, model=case.model, parameter_set=parent.name,
                        calibrated_force_scale=float(calibrated), passive=MappingProxyType(passive_summary),
                        points=tuple(out["size"]), off_state_points=tuple(out["off"]),
                        delay_points=tuple(out["delay"]), settings=MappingProxyType(settings),
                        elapsed_s=time.perf_counter() - t0)
-
-
-class _Bar:
-    def __init__(self, enabled: bool, total: int):
-        self.enabled, self.total = enabled, total
-        self._p = self._task = None
-
-    def __enter__(self):
-        if self.enabled:
-            from rich.console import Console
-            from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
-
-            self._p = Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),
-                               TimeElapsedColumn(), console=Console(stderr=True))
-            self._p.__enter__()
-            self._task = self._p.add_task("sizing", total=self.total)
-        return self
-
-    def __exit__(self, *exc):
-        if self._p is not None:
-            self._p.__exit__(*exc)
-        return False
-
-    def describe(self, text: str) -> None:
-        if self._p is not None:
-            self._p.update(self._task, description=text)
-
-    def advance(self) -> None:
-        if self._p is not None:
-            self._p.advance(self._task)
-
-
-def plot_sizing(study: SizingStudy):
-    """Improvement over passive against the damper's force size (log x), with the other sweeps.
-
-    Left: the force-size sweep, calibrated and full-size dampers marked, zero line (below
-    it the MR suspension is worse than passive), optimum command on its bound shown hollow.
-    Right: the off-state and delay sweeps at the calibrated size.
-
-    Returns
-    -------
-    matplotlib.figure.Figure
-    """
-    from matplotlib.figure import Figure
-
-    fig = Figure(figsize=(12.0, 4.8), layout="constrained")
-    ax, ax_off, ax_del = fig.subplots(1, 3, gridspec_kw={"width_ratios": [2.2, 1, 1]})
-    s = np.array([p.force_scale for p in study.points])
-    imp = np.array([p.improvement_percent for p in study.points])
-    bound = np.array([p.command_at_bound for p in study.points])
-    ax.plot(s, imp, "-", color="tab:red", lw=1.5)
-    ax.plot(s[~bound], imp[~bound], "o", color="tab:red", label="optimum command inside its interval")
-    ax.plot(s[bound], imp[bound], "o", mfc="white", color="tab:red", label="optimum command on its bound")
-    ax.axhline(0.0, color="0.3", lw=1.0)
-    ax.text(s.min(), 0.0, " passive", va="bottom", ha="left", fontsize=8, color="0.3")
-    cal = study.calibrated_force_scale
-    ax.axvline(cal, color="tab:blue", ls="--", lw=1.0)
-    ax.text(cal, ax.get_ylim()[1], f" calibrated {cal:.3g}", va="top", ha="left", fontsize=8, color="tab:blue")
-    ax.axvline(1.0, color="0.4", ls=":", lw=1.0)
-    ax.text(1.0, ax.get_ylim()[1], "full size ", va="top", ha="right", fontsize=8, color="0.4")
-    peak = study.peak
-    ax.annotate(f"peak {peak.improvement_percent:.1f} % at {peak.force_scale:.3g}",
-                (peak.force_scale, peak.improvement_percent), textcoords="offset points", xytext=(0, -16),
-                ha="center", fontsize=8)
-    ax.set_xscale("log")
-    ax.set_xlabel(f"force-size factor of {study.parameter_set} [-]")
-    ax.set_ylabel("improvement of a_w over optimised passive [%]")
-    ax.set_title(f"MR damper size, direction {study.direction} ({study.model})")
-    ax.grid(alpha=0.3, which="both")
-    ax.legend(loc="lower left", fontsize=8)
-    for axis, pts, key, label, xfac in ((ax_off, study.off_state_points, "off_state_factor",
-                                        "factor on the zero-command coefficients [-]", 1.0),
-                                       (ax_del, study.delay_points, "delay_s", "command delay [ms]", 1e3)):
-        if pts:
-            x = np.array([getattr(p, key) for p in pts]) * xfac
-            axis.plot(x, [p.improvement_percent for p in pts], "o-", color="tab:purple")
-        axis.axhline(0.0, color="0.3", lw=1.0)
-        axis.set_xlabel(label)
-        axis.set_title(f"at the calibrated size {cal:.3g}")
-        axis.grid(alpha=0.3)
-    if study.off_state_points:
-        factors = sorted({p.off_state_factor for p in study.off_state_points})
-        ax_off.set_xscale("log")
-        ax_off.set_xticks(factors, [f"{f:g}" for f in factors])
-        ax_off.minorticks_off()
-    return fig
