@@ -84,6 +84,8 @@ def _edited(tmp_path: Path, old: str, new: str, name: str = "two-unit") -> Path:
     ('platform = "two-unit"', 'platform = "three-unit"', "unknown platform 'three-unit'"),
     ('parameter_set = "spencer_1997_sd1000_calibrated"', 'parameter_set = "nope"', "unknown parameter set 'nope'"),
     ('parameter_set = "spencer_1997_sd1000_calibrated"', 'parameter_set = "mine.toml"', "mine.toml"),
+    ('parameter_set = "spencer_1997_sd1000_calibrated"', 'parameter_set = "lord_rd1097_lugre_calibrated"',
+     r"\[suspensions.mr.x\]: "),
     ("mass_kg = 220.0", "mass_kg = -1.0", r"\[directions.x\].mass_kg"),
     ("springs = 4\n\n[directions.y]", "springs = 0\n\n[directions.y]", "springs"),
     ("mass_kg = 220.0", "mass_kg = 220.0\ncolour = 1", r"unknown key \[directions.x\].colour"),

@@ -242,6 +242,15 @@ def unit_template(case: SuspensionCase, k_factor: float = 1.0):
     return cls(**values)
 
 
+def check_templates(study, where: str = "study") -> None:
+    """Build every case's model once, so a damper set that does not fit its model fails at load time."""
+    for case in study.cases:
+        try:
+            unit_template(case)
+        except InputError as exc:
+            raise InputError(f"{where}: [suspensions.{case.suspension}.{case.direction}]: {exc}") from None
+
+
 def case_variables(case: SuspensionCase, template) -> tuple[DesignVariable, ...]:
     """The case's design variables with their units (the MR command: its parameter set's)."""
     unit = getattr(template, "command_unit", None)

@@ -27,8 +27,8 @@ import numpy as np
 from ..errors import InputError
 from ..models.plate import DEFAULT_PLATE_GEOMETRY_FILE, UNIT_AXES, PlateGeometry, PlateSuspension, load_plate_geometry
 from ..optimization import DesignVariable, OptimizationResult, Problem, design_columns
-from .base import OBJECTIVES, CaseOutcome, History, OptimisationUnit, OptimumRun, case_variables, check_window, \
-    mr_identity, unit_template
+from .base import OBJECTIVES, CaseOutcome, History, OptimisationUnit, OptimumRun, case_variables, check_templates, \
+    check_window, mr_identity, unit_template
 
 #: How the joint objective's two metrics are defined (stated in every output).
 OBJECTIVE_NOTE = ("x and y optimised together: f_acc = a_V = sqrt(a_wx^2 + a_wy^2) at the seat (Eq. 30), "
@@ -137,6 +137,7 @@ class PlatePlatform:
                 raise InputError(f"{where}: suspension {name!r} has no direction {missing[0]}; "
                                  "the plate optimises x and y together, give [suspensions."
                                  f"{name}.{missing[0]}]")
+        check_templates(study, where)
 
     def record_axes(self, study) -> tuple[str, ...]:
         return tuple(UNIT_AXES)

@@ -24,6 +24,7 @@ from .base import (
     OptimisationUnit,
     OptimumRun,
     case_variables,
+    check_templates,
     check_window,
     mr_identity,
     unit_template,
@@ -113,6 +114,7 @@ class TwoUnitPlatform:
         for d in study.directions.values():
             if d.mass_kg is None:
                 raise InputError(f"{where}: missing [directions.{d.name}].mass_kg; give the moving mass in kg")
+        check_templates(study, where)
 
     def record_axes(self, study) -> tuple[str, ...]:
         return tuple(study.directions[c.direction].record_axis for c in study.cases)
