@@ -151,3 +151,20 @@ def test_a_study_names_its_own_record_file_relative_to_itself(tmp_path, capsys):
     assert code == 0, err
     doc = json.loads((tmp_path / "r.json").read_text())
     assert doc["excitation"]["duration_s"] == 12 and "paper" not in doc
+
+
+def test_paper_values_appear_only_for_the_packaged_study_on_its_default_record(two_unit_study):
+    """The same packaged definition: on its own (default) record it carries the paper, on a given record not."""
+    import dataclasses
+
+    from platform_suspension.excitation import excavator_cabin
+    from platform_suspension.optimization import DifferentialEvolution, Termination
+    from platform_suspension.study import run_study
+
+    quick = dataclasses.replace(two_unit_study, integration_time_s=2.0, window_start_s=1.0,
+                                algorithm=DifferentialEvolution(population_size=5, polish=False),
+                                termination=Termination(max_generations=2))
+    with_paper = run_study(quick)
+    assert with_paper.paper is not None and with_paper.to_dict()["cases"][0]["paper"]["k"] == 4119.7
+    other = run_study(quick, excavator_cabin(duration_s=6.0))
+    assert other.paper is None and "paper" not in json.dumps(other.to_dict())
