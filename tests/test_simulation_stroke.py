@@ -151,3 +151,16 @@ def test_bad_inputs_are_one_line_input_errors():
         damper_force_response("spencer_1997_sd1000", x, x, 0.0, 100.0, delay=-1.0)
     with pytest.raises(InputError, match="unknown parameter set"):
         damper_force_response("no_such_set", x, x, 0.0, 100.0)
+
+
+def test_a_model_carries_its_own_command_dynamics():
+    fs = 2000.0
+    t, x, v = _sine(fs=fs)
+    cmd = np.where(t > 0.5, 2.25, 0.0)
+    from_set = damper_force_response("spencer_1997_sd1000", x, v, cmd, fs)  # the set's eta = 190 1/s
+    lagged = MRBoucWen(3000.0, 2.25, parameter_set="spencer_1997_sd1000", command_lag=1 / 190.0)
+    plain = MRBoucWen(3000.0, 2.25, parameter_set="spencer_1997_sd1000")  # Eq. 8-15: no dynamics
+    assert np.allclose(damper_force_response(lagged, x, v, cmd, fs).force, from_set.force)
+    r_plain = damper_force_response(plain, x, v, cmd, fs)
+    assert r_plain.eta == 0.0
+    assert np.allclose(r_plain.force, damper_force_response("spencer_1997_sd1000", x, v, cmd, fs, eta=0.0).force)

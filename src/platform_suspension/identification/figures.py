@@ -36,7 +36,7 @@ def command_levels(command, *, threshold: float | None = None):
     return low, high, lo, hi
 
 
-def plot_force_fit(test, predicted, *, title: str = "", unit: str = "V", window_s: float = 2.0) -> Figure:
+def plot_force_fit(test, predicted, *, title: str = "", unit: str = "V", window_s: float = 0.5) -> Figure:
     """Measured and model force against time, displacement and velocity, per command level.
 
     Rows: the low (off) and high command samples; columns: force vs time (a `window_s`

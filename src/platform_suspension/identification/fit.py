@@ -148,7 +148,8 @@ class IdentificationResult:
     variables : tuple of FitVariable
         What was searched, within which bounds.
     settings : Mapping
-        Seed, search budget, stride, sub-steps, training fraction.
+        Seed, search budget, stride, sub-steps, training fraction, and ``at_bound``: the
+        searched quantities that ended on a bound (the bounds, not the data, set them).
     evaluations : int
         Number of simulations of the search and the polish.
     elapsed_s : float
@@ -428,9 +429,10 @@ def identify_damper(tests, *, model: str = "bouc-wen", start_from=None, validati
         "search": (f"scipy.optimize.differential_evolution (seed {int(seed)}, popsize {int(popsize)} per variable, "
                    f"maxiter {int(maxiter)}, start set in the first population), then scipy.optimize.least_squares "
                    f"(trf, at most {int(polish_evaluations)} simulations)"),
-        "misfit": (f"sum over training records of (RMS force error / std of measured force)^2, residual at every "
-                   f"{int(stride)}-th sample, simulation at every sample with {int(substeps)} sub-steps"),
+        "misfit": (f"sum over training records of (RMS force error / std of measured force)^2, residual at one "
+                   f"sample in {int(stride)}, simulation at every sample with {int(substeps)} sub-steps"),
         "generations": int(de.nit),
+        "at_bound": [v.name for v, x in zip(variables, q) if _on_bound(v, float(x))],
     }
     return IdentificationResult(
         model=model, parameters=MappingProxyType(dict(params)), parameter_set=pset, start_set=start.name,
@@ -439,6 +441,12 @@ def identify_damper(tests, *, model: str = "bouc-wen", start_from=None, validati
         elapsed_s=time.perf_counter() - t_start, command_range=(lo_c, hi_c), command_unit=tests[0].command_unit,
         tests=tuple(training + validating),
     )
+
+
+def _on_bound(v: FitVariable, q: float) -> bool:
+    """Whether a searched value lies within 0.5 % of its search interval of a bound."""
+    lo, hi = v.search_bounds
+    return min(q - lo, hi - q) < 5e-3 * (hi - lo)
 
 
 def _command_range(tests) -> tuple[float, float]:
@@ -579,6 +587,7 @@ def identified_set_text(result: IdentificationResult, *, name: str, command_line
         f"misfit = {_toml(s['misfit'])}",
         f"span = {_toml(s['span'])}",
         f"generations = {s['generations']}",
+        f"at_bound = {_toml(list(s['at_bound']))}  # searched quantities that ended on a bound of their interval",
         f"evaluations = {result.evaluations}",
         f"elapsed_s = {_toml(round(result.elapsed_s, 1))}",
         "",

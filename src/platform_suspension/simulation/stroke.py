@@ -51,6 +51,8 @@ import numpy as np
 from numba import njit
 
 from ..errors import InputError
+from . import forces as _forces_module
+from ._numba_cache import flush_if_dependencies_changed
 from .forces import (
     BW_K1,
     BW_X0,
@@ -221,6 +223,10 @@ def lugre_command_stroke(p, x, v, cmd, fs, substeps, eta, delay):
     return force, zs, us
 
 
+# The kernels above inline forces.py: recompile them when it changes (numba tracks only this file).
+flush_if_dependencies_changed([_command_at, bouc_wen_command_stroke, lugre_command_stroke], [_forces_module.__file__])
+
+
 @dataclass(frozen=True)
 class DamperForceResponse:
     """Predicted force of one MR damper driven by measured histories.
@@ -317,10 +323,10 @@ def _resolve_damper(damper):
     from ..models import MRBoucWen, MRLuGre, load_parameter_set
 
     if isinstance(damper, (MRBoucWen, MRLuGre)):
+        # A model carries its own command dynamics (none unless command_lag / delay are set).
         pset = damper.parameter_set
-        eta = 1.0 / damper.command_lag if damper.command_lag else pset.parameters.get("eta", 0.0)
-        delay = damper.delay if damper.delay else pset.command_delay
-        return pset, float(damper.scale), float(eta), float(delay)
+        eta = 1.0 / damper.lag if damper.lag > 0 else 0.0
+        return pset, float(damper.scale), float(eta), float(damper.delay)
     pset = load_parameter_set(damper)
     return pset, float(pset.force_scale), float(pset.parameters.get("eta", 0.0)), pset.command_delay
 
@@ -356,8 +362,10 @@ def damper_force_response(damper, displacement, velocity, command, fs, *, force_
     Parameters
     ----------
     damper : str, path, DamperParameterSet, MRBoucWen or MRLuGre
-        A Bouc-Wen or LuGre parameter set (built-in name, TOML path or loaded set), or an MR
-        model (its set, force-size factor, command lag and delay are used).
+        A Bouc-Wen or LuGre parameter set (built-in name, TOML path or loaded set; its
+        ``eta`` and ``delay`` give the command dynamics), or an MR model (its set,
+        force-size factor, ``command_lag`` and ``delay`` are used: none by default, as in
+        the study's Eq. 8-26).
     displacement, velocity : array_like
         Imposed relative displacement [m] and velocity [m/s] at the samples.
     command : array_like or float
@@ -370,9 +378,9 @@ def damper_force_response(damper, displacement, velocity, command, fs, *, force_
         Sub-steps per sample interval; default enough for 20 kHz.
     eta : float, optional
         Command filter rate u' = -eta (u - v) [1/s] (0: none); default the set's ``eta``
-        (Spencer et al. 1997: 190 1/s) or none.
+        (Spencer et al. 1997: 190 1/s) or none (a model's ``1 / command_lag``).
     delay : float, optional
-        Pure command delay [s]; default the set's ``delay`` or 0.
+        Pure command delay [s]; default the set's (or model's) ``delay`` or 0.
 
     Returns
     -------
