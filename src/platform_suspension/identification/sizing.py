@@ -337,16 +337,25 @@ def plot_sizing(study: SizingStudy):
     s = np.array([p.force_scale for p in study.points])
     imp = np.array([p.improvement_percent for p in study.points])
     bound = np.array([p.command_at_bound for p in study.points])
-    ax.plot(s, imp, "-", color="tab:red", lw=1.5)
-    ax.plot(s[~bound], imp[~bound], "o", color="tab:red", label="optimum command inside its interval")
-    ax.plot(s[bound], imp[bound], "o", mfc="white", color="tab:red", label="optimum command on its bound")
+    floor = -100.0  # below this the MR suspension is far worse than passive: drawn on the floor
+    shown = np.maximum(imp, floor)
+    clipped = imp < floor
+    ax.plot(s, shown, "-", color="tab:red", lw=1.5)
+    inside = ~bound & ~clipped
+    ax.plot(s[inside], shown[inside], "o", color="tab:red", label="optimum command inside its interval")
+    ax.plot(s[bound & ~clipped], shown[bound & ~clipped], "o", mfc="white", color="tab:red",
+            label="optimum command on its bound")
+    if np.any(clipped):
+        ax.plot(s[clipped], shown[clipped], "v", color="tab:red", label=f"below {floor:g} % (off scale)")
+    ax.set_ylim(min(float(shown.min()), 0.0) - 8.0, max(float(shown.max()), 0.0) + 8.0)
     ax.axhline(0.0, color="0.3", lw=1.0)
     ax.text(s.min(), 0.0, " passive", va="bottom", ha="left", fontsize=8, color="0.3")
     cal = study.calibrated_force_scale
+    top, bottom = ax.get_ylim()[1], ax.get_ylim()[0]
     ax.axvline(cal, color="tab:blue", ls="--", lw=1.0)
-    ax.text(cal, ax.get_ylim()[1], f" calibrated {cal:.3g}", va="top", ha="left", fontsize=8, color="tab:blue")
+    ax.text(cal, top, f"calibrated {cal:.3g} ", va="top", ha="right", rotation=90, fontsize=8, color="tab:blue")
     ax.axvline(1.0, color="0.4", ls=":", lw=1.0)
-    ax.text(1.0, ax.get_ylim()[1], "full size ", va="top", ha="right", fontsize=8, color="0.4")
+    ax.text(1.0, bottom, " full size", va="bottom", ha="right", rotation=90, fontsize=8, color="0.4")
     peak = study.peak
     ax.annotate(f"peak {peak.improvement_percent:.1f} % at {peak.force_scale:.3g}",
                 (peak.force_scale, peak.improvement_percent), textcoords="offset points", xytext=(0, -16),
@@ -356,7 +365,7 @@ def plot_sizing(study: SizingStudy):
     ax.set_ylabel("improvement of a_w over optimised passive [%]")
     ax.set_title(f"MR damper size, direction {study.direction} ({study.model})")
     ax.grid(alpha=0.3, which="both")
-    ax.legend(loc="lower left", fontsize=8)
+    ax.legend(loc="lower center", fontsize=8)
     for axis, pts, key, label, xfac in ((ax_off, study.off_state_points, "off_state_factor",
                                         "factor on the zero-command coefficients [-]", 1.0),
                                        (ax_del, study.delay_points, "delay_s", "command delay [ms]", 1e3)):
