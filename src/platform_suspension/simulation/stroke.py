@@ -23,7 +23,7 @@ The record's samples are split into ``substeps`` sub-steps; displacement, veloci
 (delayed) command are interpolated linearly between samples. Per sub-step of length h:
 
 * the filtered command is updated exactly for a command held at the sub-step's mid-point
-  value (:func:`~first_order_lag`);
+  value (:func:`first_order_lag`);
 * Bouc-Wen: the stiff hysteretic variable z by backward Euler with Newton's method inside a
   bracket (:func:`~platform_suspension.models.bouc_wen.bouc_wen_z_solve`, L-stable, never
   leaves its envelope), at the sub-step's end kinematics, coefficients at the end command;
@@ -230,6 +230,9 @@ def lugre_command_stroke(p, x, v, cmd, fs, substeps, eta, delay):
     return force, zs, us
 
 
+# The kernels above inline forces.py: recompile them when it changes (numba tracks only this file).
+
+
 @dataclass(frozen=True)
 class DamperForceResponse:
     """Predicted force of one MR damper driven by measured histories.
@@ -326,10 +329,10 @@ def _resolve_damper(damper):
     from ..models import MRBoucWen, MRLuGre, load_parameter_set
 
     if isinstance(damper, (MRBoucWen, MRLuGre)):
+        # A model carries its own command dynamics (none unless command_lag / delay are set).
         pset = damper.parameter_set
-        eta = 1.0 / damper.command_lag if damper.command_lag else pset.parameters.get("eta", 0.0)
-        delay = damper.delay if damper.delay else pset.command_delay
-        return pset, float(damper.scale), float(eta), float(delay)
+        eta = 1.0 / damper.lag if damper.lag > 0 else 0.0
+        return pset, float(damper.scale), float(eta), float(damper.delay)
     pset = load_parameter_set(damper)
     return pset, float(pset.force_scale), float(pset.parameters.get("eta", 0.0)), pset.command_delay
 
@@ -365,8 +368,10 @@ def damper_force_response(damper, displacement, velocity, command, fs, *, force_
     Parameters
     ----------
     damper : str, path, DamperParameterSet, MRBoucWen or MRLuGre
-        A Bouc-Wen or LuGre parameter set (built-in name, TOML path or loaded set), or an MR
-        model (its set, force-size factor, command lag and delay are used).
+        A Bouc-Wen or LuGre parameter set (built-in name, TOML path or loaded set; its
+        ``eta`` and ``delay`` give the command dynamics), or an MR model (its set,
+        force-size factor, ``command_lag`` and ``delay`` are used: none by default, as in
+        the study's Eq. 8-26).
     displacement, velocity : array_like
         Imposed relative displacement [m] and velocity [m/s] at the samples.
     command : array_like or float
@@ -379,9 +384,9 @@ def damper_force_response(damper, displacement, velocity, command, fs, *, force_
         Sub-steps per sample interval; default enough for 20 kHz.
     eta : float, optional
         Command filter rate u' = -eta (u - v) [1/s] (0: none); default the set's ``eta``
-        (Spencer et al. 1997: 190 1/s) or none.
+        (Spencer et al. 1997: 190 1/s) or none (a model's ``1 / command_lag``).
     delay : float, optional
-        Pure command delay [s]; default the set's ``delay`` or 0.
+        Pure command delay [s]; default the set's (or model's) ``delay`` or 0.
 
     Returns
     -------
