@@ -344,5 +344,6 @@ BOUC_WEN = DamperModel(
     z_rate=z_rate,
     fastest_rate=fastest_rate,
     description="modified Bouc-Wen MR damper (Spencer et al. 1997), discrete skyhook command",
+    kernel_code=dm.BOUC_WEN_CODE,
     references=("The study, Eq. 8-15", "Spencer, Dyke, Sain, Carlson (1997), J. Eng. Mech. 123(3)"),
 )

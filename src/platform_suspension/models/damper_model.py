@@ -73,6 +73,11 @@ Z_MID_SIGNATURE = _F(PARAMETERS, PREPARED, PREPARED, _F, _F, _F, _F, _F, _F)
 Z_END_SIGNATURE = _F(PARAMETERS, PREPARED, PREPARED, _F, _F, _F, _F, _F, _F, _F)
 STATIC_OFFSET_SIGNATURE = _F(PARAMETERS, _F)
 
+#: Codes of the package's own models: the integrators call their laws directly (inlined, the
+#: fast path; :mod:`platform_suspension.simulation.laws`). Any other model keeps GENERIC and is
+#: called through its laws as function values.
+GENERIC, VISCOUS_CODE, SKYHOOK_CODE, BOUC_WEN_CODE, LUGRE_CODE = 0, 1, 2, 3, 4
+
 #: Command laws a model can follow.
 COMMAND_LAWS = ("none", "on-off skyhook")
 
@@ -152,6 +157,9 @@ class DamperModel:
         One line for reports.
     references : tuple of str
         Where the model comes from.
+    kernel_code : int, default GENERIC
+        Only the package's own models set it: the code by which the integrators call their
+        laws directly. Any other model keeps the default.
     """
 
     name: str
@@ -170,6 +178,7 @@ class DamperModel:
     fastest_rate: Callable | None = None
     description: str = ""
     references: tuple = field(default=())
+    kernel_code: int = GENERIC
 
     def __post_init__(self) -> None:
         if not isinstance(self.name, str) or not self.name:

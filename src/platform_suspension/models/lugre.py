@@ -222,5 +222,6 @@ LUGRE = DamperModel(
     z_rate=z_rate,
     fastest_rate=fastest_rate,
     description="LuGre friction MR damper (RD-1097-01 class), discrete skyhook command",
+    kernel_code=dm.LUGRE_CODE,
     references=("The study, Eq. 16-26", "Canudas de Wit, Olsson, Astrom, Lischinsky (1995)"),
 )

@@ -30,5 +30,6 @@ VISCOUS = DamperModel(
     level="c",
     level_unit="N s/m",
     description="linear viscous damper",
+    kernel_code=dm.VISCOUS_CODE,
     references=("The study, Eq. 1-2",),
 )

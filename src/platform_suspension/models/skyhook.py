@@ -34,5 +34,6 @@ SKYHOOK = DamperModel(
     level_unit="N s/m",
     command_law="on-off skyhook",
     description="idealised conventional skyhook damper (on-off)",
+    kernel_code=dm.SKYHOOK_CODE,
     references=("The study, Eq. 3-7", "Karnopp, Crosby, Harwood (1974)"),
 )

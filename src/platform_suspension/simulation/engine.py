@@ -58,9 +58,14 @@ def damper_model_of(suspension) -> DamperModel:
 
 
 def kernel_model(suspension) -> tuple:
-    """What the kernels take of a suspension's damper: ``(laws, switching, command_is_level, p)``."""
+    """What the kernels take of a suspension's damper: ``(laws, switching, command_is_level, p)``.
+
+    ``laws`` is the model's code for the package's own models (the kernels call their laws
+    directly) and the tuple of its compiled laws for any other (called as function values).
+    """
     model = damper_model_of(suspension)
-    return model.laws, model.switching, model.level == "command", tuple(suspension.parameter_vector())
+    laws = model.kernel_code if model.kernel_code else model.laws
+    return laws, model.switching, model.level == "command", tuple(suspension.parameter_vector())
 
 
 def _mass(mass) -> float:

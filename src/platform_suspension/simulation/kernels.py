@@ -93,13 +93,14 @@ from ..models.damper_model import (
     Z_END_SIGNATURE,
     Z_MID_SIGNATURE,
 )
-from ._numba_cache import quiet_first_class_functions
+from . import laws as _laws_module
+from ._numba_cache import flush_if_dependencies_changed, quiet_first_class_functions
+from .laws import law_force, law_prepare, law_static_offset, law_z_end, law_z_mid
 
 quiet_first_class_functions()
 
 # The damper model's compiled laws, as the kernels take them (DamperModel.laws): function
 # values of fixed signatures, so one compiled (and cached) kernel serves every model.
-LAW_PREPARE, LAW_FORCE, LAW_Z_MID, LAW_Z_END, LAW_STATIC_OFFSET = 0, 1, 2, 3, 4
 LAWS = nt.Tuple((nt.FunctionType(PREPARE_SIGNATURE), nt.FunctionType(FORCE_SIGNATURE),
                  nt.FunctionType(Z_MID_SIGNATURE), nt.FunctionType(Z_END_SIGNATURE),
                  nt.FunctionType(STATIC_OFFSET_SIGNATURE)))
@@ -108,14 +109,22 @@ _VEC = nt.float64[::1]
 _MAT = nt.float64[:, ::1]
 _IVEC = nt.int64[::1]
 
-# Signatures of the entry points (explicit, so the laws are typed as function values).
-STATIC_OFFSET_KERNEL = nt.float64(LAWS, DESIGN, PARAMETERS)
-INTEGRATE_UNIT = nt.Tuple((nt.int64, nt.int64, nt.float64))(
-    LAWS, nt.boolean, nt.boolean, DESIGN, PARAMETERS, _VEC, _VEC, nt.float64, nt.int64, nt.int64, nt.float64,
-    nt.boolean, _MAT, _VEC)
-INTEGRATE_BATCH = nt.none(LAWS, nt.boolean, nt.boolean, _MAT, PARAMETERS, _VEC, _VEC, nt.float64, nt.int64, nt.int64,
-                          nt.float64, _MAT, _VEC, _IVEC, _IVEC)
-IMPOSED_STROKE = nt.Tuple((_VEC, _VEC))(LAWS, PARAMETERS, nt.float64, _VEC, _VEC, nt.float64, nt.int64)
+# Signatures of the entry points (explicit, so the laws are typed as function values), each in
+# two forms: the laws as a built-in model's code (fast path) or as function values (any model).
+CODE = nt.int64
+
+
+def _both(make):
+    return [make(CODE), make(LAWS)]
+
+
+STATIC_OFFSET_KERNEL = _both(lambda L: nt.float64(L, DESIGN, PARAMETERS))
+INTEGRATE_UNIT = _both(lambda L: nt.Tuple((nt.int64, nt.int64, nt.float64))(
+    L, nt.boolean, nt.boolean, DESIGN, PARAMETERS, _VEC, _VEC, nt.float64, nt.int64, nt.int64, nt.float64,
+    nt.boolean, _MAT, _VEC))
+INTEGRATE_BATCH = _both(lambda L: nt.none(L, nt.boolean, nt.boolean, _MAT, PARAMETERS, _VEC, _VEC, nt.float64,
+                                          nt.int64, nt.int64, nt.float64, _MAT, _VEC, _IVEC, _IVEC))
+IMPOSED_STROKE = _both(lambda L: nt.Tuple((_VEC, _VEC))(L, PARAMETERS, nt.float64, _VEC, _VEC, nt.float64, nt.int64))
 
 # Design vector q of one candidate.
 Q_MASS, Q_STIFFNESS, Q_LEVEL, Q_DAMPERS = 0, 1, 2, 3
@@ -164,7 +173,7 @@ def hermite_tables(fs, substeps):
 @njit(STATIC_OFFSET_KERNEL, **_NJIT)
 def static_offset(laws, q, p):
     """Static equilibrium relative displacement of a unit [m] (the model's static_offset law)."""
-    return laws[LAW_STATIC_OFFSET](p, q[Q_STIFFNESS])
+    return law_static_offset(laws, p, q[Q_STIFFNESS])
 
 
 @njit(**_NJIT)
@@ -185,7 +194,7 @@ def hermite_at(tau, period, u0, v0, u1, v1):
 @njit(**_NJIT)
 def prepare(laws, p, command):
     """Damper coefficients at a command (the model's prepare law); element 0 is the command."""
-    return laws[LAW_PREPARE](p, command)
+    return law_prepare(laws, p, command)
 
 
 @njit(**_NJIT)
@@ -195,13 +204,13 @@ def select(laws, p, cc_off, cc_on, command):
         return cc_on
     if command == cc_off[0]:
         return cc_off
-    return laws[LAW_PREPARE](p, command)
+    return law_prepare(laws, p, command)
 
 
 @njit(**_NJIT)
 def force(laws, q, p, cc, r, rd, v, y, z):
     """Force of the unit's dampers [N] and the rate of the explicit internal state y."""
-    f1, yd = laws[LAW_FORCE](p, cc, r, rd, v, q[Q_LEVEL], y, z)
+    f1, yd = law_force(laws, p, cc, r, rd, v, q[Q_LEVEL], y, z)
     return q[Q_DAMPERS] * f1, yd
 
 
@@ -228,7 +237,7 @@ def _piece(laws, q, p, cc_off, cc_on, x, v, y, z, dt, ub1, vb1, ubm, vbm, ube, v
     r2 = x2 - ubm
     rd2 = v2 - vbm
     # One mid-point value of z serves stages 2 and 3 (its error is of the scheme's order).
-    zm = laws[LAW_Z_MID](p, select(laws, p, cc_off, cc_on, cq), ccm, r2, rd2, y2, z, hh, 0.5 * (rd1 + rd2))
+    zm = law_z_mid(laws, p, select(laws, p, cc_off, cc_on, cq), ccm, r2, rd2, y2, z, hh, 0.5 * (rd1 + rd2))
     f2, yd2 = force(laws, q, p, ccm, r2, rd2, v2, y2, zm)
     a2 = -(f2 + stiffness * r2) * inv_mass
     x3 = x + hh * v2
@@ -243,7 +252,7 @@ def _piece(laws, q, p, cc_off, cc_on, x, v, y, z, dt, ub1, vb1, ubm, vbm, ube, v
     y4 = y + dt * yd3
     r4 = x4 - ube
     rd4 = v4 - vbe
-    z4 = laws[LAW_Z_END](p, cce, ccm, r4, rd4, y4, z, zm, dt, 0.5 * (rd2 + rd3))
+    z4 = law_z_end(laws, p, cce, ccm, r4, rd4, y4, z, zm, dt, 0.5 * (rd2 + rd3))
     f4, yd4 = force(laws, q, p, cce, r4, rd4, v4, y4, z4)
     a4 = -(f4 + stiffness * r4) * inv_mass
     sixth = dt / 6.0
@@ -606,12 +615,12 @@ def imposed_stroke(laws, p, command, r, rd, fs, substeps):
             re = cu[me, 0] * r0 + cu[me, 1] * v0 + cu[me, 2] * r1 + cu[me, 3] * v1
             ve = cv[me, 0] * r0 + cv[me, 1] * v0 + cv[me, 2] * r1 + cv[me, 3] * v1
             y2 = y + hh * yd1
-            zm = laws[LAW_Z_MID](p, cc, cc, rm, vm, y2, z, hh, 0.5 * (va + vm))
+            zm = law_z_mid(laws, p, cc, cc, rm, vm, y2, z, hh, 0.5 * (va + vm))
             _, yd2 = force(laws, q, p, cc, rm, vm, vm, y2, zm)
             y3 = y + hh * yd2
             _, yd3 = force(laws, q, p, cc, rm, vm, vm, y3, zm)
             y4 = y + h * yd3
-            z = laws[LAW_Z_END](p, cc, cc, re, ve, y4, z, zm, h, vm)
+            z = law_z_end(laws, p, cc, cc, re, ve, y4, z, zm, h, vm)
             _, yd4 = force(laws, q, p, cc, re, ve, ve, y4, z)
             y = y + (h / 6.0) * (yd1 + 2.0 * yd2 + 2.0 * yd3 + yd4)
     return force_out, zs
@@ -626,5 +635,10 @@ def sum_of_squares(values):
     return total
 
 
-# The damper laws are called through function values (not inlined) and have their own caches;
-# numba tracks this file itself. Nothing else is inlined here.
+# The built-in path inlines the models' laws (simulation/laws.py, models/): recompile the kernels
+# when those files change (numba tracks only this file).
+flush_if_dependencies_changed(
+    [obj for obj in list(globals().values())
+     if hasattr(obj, "py_func") and getattr(obj.py_func, "__module__", None) == __name__],
+    _laws_module.model_files(),
+)

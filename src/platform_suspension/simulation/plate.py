@@ -68,13 +68,13 @@ from ..models.suspensions import SPRINGS_PER_UNIT, CommandRangeWarning
 from ..models.plate import UNIT_AXES, PlateSuspension, unit_jacobian, unit_shares
 from . import kernels
 from ._numba_cache import call_kernel, flush_if_dependencies_changed
-from .engine import default_substeps, diverged_message, kernel_model
+from .engine import damper_model_of, default_substeps, diverged_message, kernel_model
 from ..models.damper_model import PARAMETERS
+from . import laws as laws_module
+from .laws import law_force, law_z_end, law_z_mid
 from .kernels import (
+    CODE,
     LAWS,
-    LAW_FORCE,
-    LAW_Z_END,
-    LAW_Z_MID,
     crossing_fraction,
     hermite_at,
     lagged_command,
@@ -103,15 +103,17 @@ _NJIT = dict(cache=True, fastmath=False, nogil=True)
 
 # Signatures of the entry points (explicit, so the damper laws are typed as function values).
 _VEC, _MAT, _IVEC = nt.float64[::1], nt.float64[:, ::1], nt.int64[::1]
-_PAIR_LAWS, _PAIR_PARAMS = nt.UniTuple(LAWS, 2), nt.UniTuple(PARAMETERS, 2)
+_PAIR_PARAMS = nt.UniTuple(PARAMETERS, 2)
 _FLAGS = nt.boolean[:, ::1]
-STATIC_EQUILIBRIUM = _VEC(_PAIR_LAWS, _VEC, nt.float64, nt.float64, _PAIR_PARAMS, _MAT, _IVEC, _MAT, _VEC)
-INTEGRATE_PLATE = nt.Tuple((nt.int64, nt.int64))(
-    _PAIR_LAWS, _FLAGS, _VEC, nt.float64, nt.float64, _PAIR_PARAMS, _MAT, _IVEC, _MAT, _VEC, _VEC, _MAT, nt.float64,
-    nt.int64, _IVEC, _VEC, nt.boolean, _MAT, _MAT, _VEC)
-INTEGRATE_PLATE_BATCH = nt.none(
-    LAWS, LAWS, _FLAGS, _MAT, nt.float64, nt.float64, PARAMETERS, PARAMETERS, _MAT, _IVEC, _MAT, _VEC, _VEC, _MAT,
-    nt.float64, nt.int64, _IVEC, _VEC, nt.float64[:, :, ::1], _MAT, _IVEC, _IVEC)
+_FORMS = (CODE, LAWS)  # the laws as built-in codes, or as function values (kernels.py)
+STATIC_EQUILIBRIUM = [_VEC(nt.UniTuple(L, 2), _VEC, nt.float64, nt.float64, _PAIR_PARAMS, _MAT, _IVEC, _MAT, _VEC)
+                      for L in _FORMS]
+INTEGRATE_PLATE = [nt.Tuple((nt.int64, nt.int64))(
+    nt.UniTuple(L, 2), _FLAGS, _VEC, nt.float64, nt.float64, _PAIR_PARAMS, _MAT, _IVEC, _MAT, _VEC, _VEC, _MAT,
+    nt.float64, nt.int64, _IVEC, _VEC, nt.boolean, _MAT, _MAT, _VEC) for L in _FORMS]
+INTEGRATE_PLATE_BATCH = [nt.none(
+    L, L, _FLAGS, _MAT, nt.float64, nt.float64, PARAMETERS, PARAMETERS, _MAT, _IVEC, _MAT, _VEC, _VEC, _MAT,
+    nt.float64, nt.int64, _IVEC, _VEC, nt.float64[:, :, ::1], _MAT, _IVEC, _IVEC) for L in _FORMS]
 
 
 # --------------------------------------------------------------------------- kernels
@@ -190,7 +192,7 @@ def _accelerations(models, design, mass, inertia, params, cc_off, cc_on, spring_
         laws_a = models[a]
         # cmd is the damper's command, or the held on (1) / off (0) state of its law.
         cc = select(laws_a, params[a], cc_off[a], cc_on[a], cmd[i])
-        f1, yd = laws_a[LAW_FORCE](params[a], cc, r[i], rd[i], vabs[i], design[2 * a + D_LEVEL], yint[i], z[i])
+        f1, yd = law_force(laws_a, params[a], cc, r[i], rd[i], vabs[i], design[2 * a + D_LEVEL], yint[i], z[i])
         f = dm_share[i] * f1
         ydot[i] = yd
         force[i] = f
@@ -237,7 +239,7 @@ def _piece(models, design, mass, inertia, params, cc_off, cc_on, spring_moments,
         a = dm_axis[i]
         laws_a = models[a]
         yt[i] = yint[i] + hh * yd1[i]
-        zm[i] = laws_a[LAW_Z_MID](params[a], select(laws_a, params[a], cc_off[a], cc_on[a], cq[i]),
+        zm[i] = law_z_mid(laws_a, params[a], select(laws_a, params[a], cc_off[a], cc_on[a], cq[i]),
                                   select(laws_a, params[a], cc_off[a], cc_on[a], cm[i]), r[i], rd2[i], yt[i], z[i],
                                   hh, 0.5 * (rd1[i] + rd2[i]))
     ax2, ay2, al2 = _accelerations(models, design, mass, inertia, params, cc_off, cc_on, spring_moments, dm_axis,
@@ -262,7 +264,7 @@ def _piece(models, design, mass, inertia, params, cc_off, cc_on, spring_moments,
         a = dm_axis[i]
         laws_a = models[a]
         yt[i] = yint[i] + dt * yd3[i]
-        z4[i] = laws_a[LAW_Z_END](params[a], select(laws_a, params[a], cc_off[a], cc_on[a], ce[i]),
+        z4[i] = law_z_end(laws_a, params[a], select(laws_a, params[a], cc_off[a], cc_on[a], ce[i]),
                                   select(laws_a, params[a], cc_off[a], cc_on[a], cm[i]), r[i], rd4[i], yt[i], z[i],
                                   zm[i], dt, 0.5 * (rd2[i] + rd3[i]))
     ax4, ay4, al4 = _accelerations(models, design, mass, inertia, params, cc_off, cc_on, spring_moments, dm_axis,
@@ -1003,8 +1005,11 @@ def layout_of(suspension: PlateSuspension) -> _Layout:
     units = [getattr(suspension, axis) for axis in UNIT_AXES]
     described = [kernel_model(u) for u in units]
     # Per axis: the damper's laws, its flags, and its parameter vector (one length for all
-    # models), indexed by the axis in the kernels.
+    # models), indexed by the axis in the kernels. Both axes in one form: built-in codes when
+    # both are the package's models, else function values.
     models = tuple(d[0] for d in described)
+    if not all(isinstance(m, int) for m in models):
+        models = tuple(damper_model_of(u).laws for u in units)
     flags = np.array([[d[1], d[2]] for d in described], dtype=np.bool_)
     params = tuple(tuple(float(v) for v in d[3]) for d in described)
     com = np.array(g.com)
@@ -1326,5 +1331,5 @@ def simulate_plate_batch(suspension: PlateSuspension, designs, base, duration=No
 flush_if_dependencies_changed(
     [obj for obj in list(globals().values())
      if hasattr(obj, "py_func") and getattr(obj.py_func, "__module__", None) == __name__],
-    [kernels.__file__],
+    [kernels.__file__] + laws_module.model_files(),
 )
