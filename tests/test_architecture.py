@@ -72,18 +72,12 @@ def test_no_module_imports_another_modules_private_names():
                        + [p for p in parts if p.startswith("_") and p not in SHARED])
             if private and target != here:
                 wrong.append(f"{rel}: {target} {private}")
-    # The simulation package is being rewritten elsewhere; its internals are its own business.
-    wrong = [w for w in wrong if not w.startswith("simulation/")]
     assert not wrong, wrong
-
-
-#: Modules over the limit that are split elsewhere (their packages are being reworked in parallel).
-KNOWN_LONG = {"iso2631/metrics.py", "simulation/plate.py"}
 
 
 def test_no_module_is_over_700_lines():
     long = [f"{rel}: {len(path.read_text().splitlines())}" for path, rel, top in _modules()
-            if str(rel) not in KNOWN_LONG and len(path.read_text().splitlines()) > 700]
+            if len(path.read_text().splitlines()) > 700]
     assert not long, long
 
 

@@ -14,7 +14,7 @@ from platform_suspension.excitation import (
     load,
     parse_columns,
 )
-from platform_suspension.excitation import loaders
+from platform_suspension.excitation import text_files
 
 
 def _one_line(exc_info):
@@ -88,8 +88,8 @@ def test_fast_reader_agrees_with_the_row_checker_on_a_long_file(tmp_path, measur
     t, acc = measured_arrays(fs=400.0, duration_s=600.0)
     rec = from_arrays(400.0, **acc, name="long")
     path = excitation.export_csv(rec, tmp_path / "long.csv")
-    fast = loaders._read_csv(path)
-    precise = loaders._read_csv_rows(path, loaders._csv_layout(path, None))
+    fast = text_files.read_csv(path)
+    precise = text_files.read_csv_rows(path, text_files.csv_layout(path, None))
     np.testing.assert_array_equal(fast.time, precise.time)
     np.testing.assert_array_equal(fast.time_allowance, precise.time_allowance)
     for axis in "xyz":
@@ -102,7 +102,7 @@ def test_fast_reader_agrees_with_the_row_checker_on_a_long_file(tmp_path, measur
 def test_printed_resolution_of_mixed_tokens():
     tokens = np.array([b"0", b"-0.00250", b"+12.5e-3", b"100.002500", b"007.10"], dtype="S40")
     # The most decimals is 6 ("100.002500"), the most significant digits 9.
-    res = loaders._printed_resolution(tokens, np.array([0.0, -0.0025, 0.0125, 100.0025, 7.1]))
+    res = text_files._printed_resolution(tokens, np.array([0.0, -0.0025, 0.0125, 100.0025, 7.1]))
     np.testing.assert_allclose(res, [1e-6, 1e-6, 1e-6, 1e-6, 1e-6])
 
 
@@ -163,5 +163,5 @@ def test_token_digits_match_the_scalar_definition(fmt):
     rng = np.random.default_rng(7)
     values = np.concatenate([rng.uniform(-50, 3600, 500), [0.0, 0.5, -0.0025, 100.0, 1e-5]])
     tokens = [fmt % v for v in values]
-    got = loaders._token_digits(np.array([t.encode() for t in tokens], dtype="S40"))
+    got = text_files._token_digits(np.array([t.encode() for t in tokens], dtype="S40"))
     assert got == _reference_digits(tokens)

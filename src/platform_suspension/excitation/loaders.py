@@ -47,41 +47,33 @@ References
 from __future__ import annotations
 
 import os
-import re
-import warnings
-from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from ..errors import InputError
-from .record import AXES, Record
-
-STANDARD_GRAVITY = 9.80665
-"""Standard acceleration of gravity g_n [m/s^2] (exact, by definition)."""
-
-FORMATS = {".csv": "csv", ".txt": "csv", ".dat": "csv", ".mat": "mat", ".npz": "npz", ".npy": "npy"}
-"""File extension -> format name."""
-
-_UNIFORM_RTOL = 1e-6  # of the time step
-
-_ACCEL_UNITS = {
-    "m/s^2": 1.0, "m/s2": 1.0, "ms^-2": 1.0, "ms-2": 1.0, "m*s^-2": 1.0, "m.s^-2": 1.0,
-    "m/s/s": 1.0, "mps2": 1.0, "m/sec^2": 1.0,
-    "g": STANDARD_GRAVITY, "gn": STANDARD_GRAVITY, "g0": STANDARD_GRAVITY,
-    "mg": STANDARD_GRAVITY * 1e-3,
-    "mm/s^2": 1e-3, "mm/s2": 1e-3,
-    "cm/s^2": 1e-2, "cm/s2": 1e-2, "gal": 1e-2,
-}
-_TIME_UNITS = {"s": 1.0, "sec": 1.0, "second": 1.0, "seconds": 1.0, "ms": 1e-3}
-_TIME_NAMES = {"t": 1.0, "time": 1.0, "times": 1.0, "time_s": 1.0, "t_s": 1.0, "time_ms": 1e-3, "t_ms": 1e-3}
-_FS_NAMES = ("fs", "sampling_rate", "sample_rate", "sampling_frequency", "fs_hz")
-_AXIS_PATTERNS = (
-    re.compile(r"^(?:a|acc|accel|acceleration)?[_\-.]?([xyz])$"),
-    re.compile(r"^([xyz])[_\-.]?(?:a|acc|accel|acceleration)$"),
+from .columns import (
+    FS_NAMES,
+    STANDARD_GRAVITY,
+    UNIFORM_RTOL,
+    UNIT_TAG,
+    Table,
+    accel_factor,
+    classify_column,
+    one_line,
+    positive_rate,
+    same_unit,
+    snap_rate,
 )
-_TAG = re.compile(r"^(.*?)\s*[\[(]\s*([^\])]*?)\s*[\])]\s*$")
+from .record import AXES, Record
+from .text_files import COMMENT_KEY_VALUE, is_number, parse_columns, printed_resolution, read_csv, split_fields
 
+#: File formats by suffix.
+FORMATS = {".csv": "csv", ".txt": "csv", ".dat": "csv", ".mat": "mat", ".npz": "npz", ".npy": "npy"}
+
+# Shared with other readers of sampled text data (e.g. the damper test reader).
+__all__ = ["COMMENT_KEY_VALUE", "FORMATS", "STANDARD_GRAVITY", "UNIT_TAG", "export_csv", "is_number", "load",
+           "parse_columns", "printed_resolution", "rate_from_time", "split_fields"]
 
 def load(path, fs: float | None = None, *, units: str | None = None, columns=None,
          min_duration_s: float | None = None) -> Record:
@@ -137,12 +129,12 @@ def load(path, fs: float | None = None, *, units: str | None = None, columns=Non
             f"own columns: drop columns (--columns)"
         )
     if units is not None:
-        _accel_factor(units, where="the units argument")
+        accel_factor(units, where="the units argument")
     if fs is not None:
-        fs = _positive_rate(fs, "the fs argument")
+        fs = positive_rate(fs, "the fs argument")
 
     if fmt == "csv":
-        table = _read_csv(p, columns)
+        table = read_csv(p, columns)
     else:
         table = {"mat": _read_mat, "npz": _read_npz, "npy": _read_npy}[fmt](p)
     record = _assemble(table, p, fmt, fs, units)
@@ -154,26 +146,13 @@ def load(path, fs: float | None = None, *, units: str | None = None, columns=Non
     return record
 
 
-@dataclass
-class _Table:
-    """What a reader found, before checks common to every format."""
-
-    axes: dict  # axis -> (values, unit label or None, column label)
-    time: np.ndarray | None = None
-    time_allowance: np.ndarray | float = 0.0  # per-sample rounding allowance of `time` [s]
-    fs: float | None = None  # stated in the file
-    units: str | None = None  # stated in the file for all axes
-    locate: object = None  # callable(axis_label, sample index) -> "row r, column c" text
-    time_label: str = "time"
-
-
-def _assemble(table: _Table, path: Path, fmt: str, fs: float | None, units: str | None) -> Record:
+def _assemble(table: Table, path: Path, fmt: str, fs: float | None, units: str | None) -> Record:
     if not table.axes:
         raise InputError(
             f"{path.name!r} has no acceleration axis; name the columns/variables x, y, z "
             f"(or ax, acc_x, ...)"
         )
-    if table.units is not None and units is not None and _same_unit(table.units, units) is False:
+    if table.units is not None and units is not None and same_unit(table.units, units) is False:
         raise InputError(
             f"{path.name!r} states units {table.units!r} but units={units!r} was given; drop one of them"
         )
@@ -197,11 +176,11 @@ def _assemble(table: _Table, path: Path, fmt: str, fs: float | None, units: str 
                 f"{path.name!r}: {kind} at {locate(label, int(bad[0]))} ({bad.size} non-finite values in all); "
                 f"clean the record or cut out the gap"
             )
-        if tag is not None and units is not None and _same_unit(tag, units) is False:
+        if tag is not None and units is not None and same_unit(tag, units) is False:
             raise InputError(
                 f"{path.name!r}: column {label!r} is tagged [{tag}] but units={units!r} was given; drop one of them"
             )
-        factor, canonical = _accel_factor(tag if tag is not None else default_units, label)
+        factor, canonical = accel_factor(tag if tag is not None else default_units, label)
         accelerations[axis] = values * factor
         units_read[axis] = canonical
     if n == 0:
@@ -222,7 +201,7 @@ def _assemble(table: _Table, path: Path, fmt: str, fs: float | None, units: str 
         time = np.asarray(table.time, dtype=float)
         if time.size != n:
             raise InputError(f"{path.name!r}: time has {time.size} samples but the axes have {n}; give columns of equal length")
-        derived, uncertainty = _rate_from_time(time, table.time_allowance, path.name,
+        derived, uncertainty = rate_from_time(time, table.time_allowance, path.name,
                                               lambda i: locate(table.time_label, i))
         if rate is not None and abs(derived - rate) > max(1e-6 * rate, uncertainty):
             raise InputError(
@@ -247,7 +226,7 @@ def _assemble(table: _Table, path: Path, fmt: str, fs: float | None, units: str 
     return Record(rate, accelerations, name=path.stem, metadata=metadata)
 
 
-def _rate_from_time(time: np.ndarray, allowance, name: str, locate) -> tuple[float, float]:
+def rate_from_time(time: np.ndarray, allowance, name: str, locate) -> tuple[float, float]:
     # `locate(i)` says where sample i of the time stamps is in the file.
     """Sampling rate from uniform, increasing time stamps, and its uncertainty [1/s]."""
     bad = np.flatnonzero(~np.isfinite(time))
@@ -266,7 +245,7 @@ def _rate_from_time(time: np.ndarray, allowance, name: str, locate) -> tuple[flo
     step = (time[-1] - time[0]) / (n - 1)
     allowance = np.broadcast_to(np.asarray(allowance, dtype=float), time.shape)
     deviation = np.abs(time - (time[0] + step * np.arange(n)))
-    excess = deviation - (_UNIFORM_RTOL * step + allowance + allowance[0] + allowance[-1])
+    excess = deviation - (UNIFORM_RTOL * step + allowance + allowance[0] + allowance[-1])
     if np.any(excess > 0):
         i = int(np.argmax(excess))
         raise InputError(
@@ -276,408 +255,11 @@ def _rate_from_time(time: np.ndarray, allowance, name: str, locate) -> tuple[flo
         )
     duration = time[-1] - time[0]
     rate = (n - 1) / duration
-    uncertainty = rate * (_UNIFORM_RTOL + (allowance[0] + allowance[-1]) / duration)
-    return _snap(rate, min(uncertainty, 1e-6 * rate)), uncertainty
+    uncertainty = rate * (UNIFORM_RTOL + (allowance[0] + allowance[-1]) / duration)
+    return snap_rate(rate, min(uncertainty, 1e-6 * rate)), uncertainty
 
 
-def _snap(rate: float, uncertainty: float) -> float:
-    """The shortest decimal within `uncertainty` of `rate` (399.9999999996 -> 400)."""
-    for digits in range(0, 10):
-        candidate = round(rate, digits)
-        if abs(candidate - rate) <= uncertainty:
-            return float(candidate)
-    return rate
-
-
-def _positive_rate(value, where: str) -> float:
-    try:
-        rate = float(value)
-    except (TypeError, ValueError):
-        raise InputError(f"sampling rate from {where} is not a number: {value!r}; give it in samples per second") from None
-    if not (np.isfinite(rate) and rate > 0):
-        raise InputError(f"sampling rate from {where} must be positive, got {value!r}; give it in samples per second")
-    return rate
-
-
-def _same_unit(a: str, b: str) -> bool:
-    return _accel_factor(a, "the file")[1] == _accel_factor(b, "the units argument")[1]
-
-
-def _normalise_unit(tag: str) -> str:
-    return (tag.strip().lower().replace(" ", "").replace("\u00b2", "^2").replace("**", "^")
-            .replace("\u00b7", "*"))
-
-
-def _accel_factor(tag: str, where: str) -> tuple[float, str]:
-    """(factor to m/s^2, canonical unit) of an acceleration unit tag."""
-    key = _normalise_unit(str(tag))
-    if key not in _ACCEL_UNITS:
-        raise InputError(
-            f"unknown acceleration unit {tag!r} in {where}; use m/s^2 or g (also mg, mm/s^2, cm/s^2)"
-        )
-    canonical = {1.0: "m/s^2", STANDARD_GRAVITY: "g", STANDARD_GRAVITY * 1e-3: "mg", 1e-3: "mm/s^2", 1e-2: "cm/s^2"}
-    return _ACCEL_UNITS[key], canonical[_ACCEL_UNITS[key]]
-
-
-def _classify(label: str):
-    """("time", factor) or ("axis", axis, unit tag or None) for a column name; None if neither."""
-    raw = label.strip().strip('"').strip("'")
-    tag = None
-    m = _TAG.match(raw)
-    if m:
-        raw, tag = m.group(1), m.group(2)
-    name = raw.strip().lower().replace(" ", "_")
-    if name in _TIME_NAMES:
-        factor = _TIME_NAMES[name]
-        if tag is not None:
-            key = _normalise_unit(tag)
-            if key not in _TIME_UNITS:
-                raise InputError(f"unknown time unit {tag!r} in column {label!r}; use s or ms")
-            factor = _TIME_UNITS[key]
-        return ("time", factor)
-    for pattern in _AXIS_PATTERNS:
-        m = pattern.match(name)
-        if m:
-            if tag is not None:
-                _accel_factor(tag, f"column {label!r}")
-            return ("axis", m.group(1), tag)
-    return None
-
-
-def _unknown_column(label: str, where: str) -> InputError:
-    return InputError(
-        f"{where}: column {label!r} is neither a time column nor an axis; name columns "
-        f"t/time/time_s and x, y, z (or ax, acc_x, ...), or remove it"
-    )
-
-
-# ---------------------------------------------------------------------------------- CSV
-
-_COMMENT_KV = re.compile(r"^#\s*([A-Za-z_][\w ]*?)\s*[=:]\s*(.*?)\s*$")
-_FAST_CHUNK_ROWS = 1 << 18  # rows per block when analysing printed time stamps
-
-
-@dataclass
-class _CsvLayout:
-    """What the lines before the numbers say: stated rate and units, columns, delimiter."""
-
-    fs: float | None
-    units: str | None
-    labels: list
-    kinds: list
-    delimiter: str | None
-    data_line: int  # line number (1-based) from which data rows may start
-    first_data: tuple | None = None  # (line number, text) of a header-less first data row
-
-
-def _read_csv(path: Path, columns=None) -> _Table:
-    """Read a text record: a fast vectorised read, the precise row checker when it fails.
-
-    The fast path parses the numeric body with :func:`numpy.loadtxt`; if it fails for any
-    reason (a non-numeric cell, a short row, bad bytes), the file is read again row by row to
-    name the line and column of the first problem.
-    """
-    layout = _csv_layout(path, columns)
-    try:
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")  # "input contained no data": reported below
-            data = np.loadtxt(path, delimiter=layout.delimiter, comments="#", skiprows=layout.data_line - 1,
-                              ndmin=2, dtype=float, encoding="utf-8-sig")
-    except (ValueError, UnicodeDecodeError, OSError):
-        data = None
-    if data is None or data.shape[0] == 0 or data.shape[1] != len(layout.labels):
-        return _read_csv_rows(path, layout)
-
-    time_col = next((j for j, k in enumerate(layout.kinds) if k[0] == "time"), None)
-    line_cache: list = []
-
-    def locate(label, i):
-        if not line_cache:
-            line_cache.append(_data_line_numbers(path, layout.data_line))
-        return f"line {line_cache[0][i]}, column {label!r}"
-
-    table = _Table(axes={}, fs=layout.fs, units=layout.units, locate=locate)
-    for j, (label, kind) in enumerate(zip(layout.labels, layout.kinds)):
-        column = np.ascontiguousarray(data[:, j])
-        if kind[0] == "time":
-            tokens = np.loadtxt(path, delimiter=layout.delimiter, comments="#", skiprows=layout.data_line - 1,
-                                usecols=time_col, dtype="S40", encoding="utf-8-sig", ndmin=1)
-            table.time = column * kind[1]
-            table.time_label = label
-            table.time_allowance = 0.5 * _printed_resolution(tokens, column) * kind[1]
-        else:
-            table.axes[kind[1]] = (column, kind[2], label)
-    return table
-
-
-def _csv_layout(path: Path, columns) -> _CsvLayout:
-    """Comment lines, header (or the `columns` given for a header-less file) and delimiter."""
-    fs_file = units_file = None
-    first = None
-    try:
-        with open(path, encoding="utf-8-sig") as fh:
-            for lineno, line in enumerate(fh, start=1):
-                stripped = line.strip()
-                if not stripped:
-                    continue
-                if stripped.startswith("#"):
-                    m = _COMMENT_KV.match(stripped)
-                    if m:
-                        key = m.group(1).strip().lower().replace(" ", "_")
-                        value = m.group(2)
-                        if key in _FS_NAMES:
-                            value = re.sub(r"(?i)\s*(hz|1/s|samples/s|sps)$", "", value)
-                            fs_file = _positive_rate(value, f"line {lineno} of {path.name!r}")
-                        elif key in ("units", "unit", "acceleration_units"):
-                            _accel_factor(value, f"line {lineno} of {path.name!r}")
-                            units_file = value
-                    continue
-                first = (lineno, stripped)
-                break
-    except UnicodeDecodeError:
-        raise InputError(f"{path.name!r} is not a UTF-8 text file; export the record as CSV text") from None
-    except OSError as exc:
-        raise InputError(f"cannot read {str(path)!r} ({exc.strerror}); check the file's permissions") from None
-
-    if first is None:
-        if columns is not None:
-            raise InputError(f"{path.name!r} holds no data rows; check the file is the complete export")
-        raise InputError(f"{path.name!r} is empty (no header, no data); give a CSV with a header row like time_s,x,y,z")
-    lineno, stripped = first
-    delimiter = next((d for d in (",", ";", "\t") if d in stripped), None)
-    fields = _split(stripped, delimiter)
-    numeric = all(_is_number(f) for f in fields)
-    if columns is None:
-        if numeric:
-            raise InputError(
-                f"{path.name!r} has no header row (line {lineno} is numbers); name its columns with "
-                f"columns='x,y,z' (command line: --columns x,y,z, and --fs when there is no time column), "
-                f"or add a first line naming the columns, e.g. time_s,x,y,z"
-            )
-        labels, data_line = fields, lineno + 1
-    else:
-        labels = parse_columns(columns)
-        if not numeric:
-            raise InputError(
-                f"{path.name!r} has a header row (line {lineno}: {stripped[:40]!r}) and columns were also "
-                f"given; drop the columns (--columns) to use the header, or remove the header line"
-            )
-        data_line = lineno
-    where = repr(path.name) if columns is None else f"{path.name!r} (columns {','.join(labels)!r})"
-    kinds = []
-    for label in labels:
-        kind = _classify(label)
-        if kind is None:
-            raise _unknown_column(label, where)
-        kinds.append(kind)
-    _check_duplicates(labels, kinds, where)
-    return _CsvLayout(fs_file, units_file, labels, kinds, delimiter, data_line,
-                      first if columns is not None else None)
-
-
-def parse_columns(columns) -> list[str]:
-    """Column names of a header-less text file from ``"x,y,z"``, ``"t x y z"`` or a sequence.
-
-    Parameters
-    ----------
-    columns : str or sequence of str
-        Names in file order, separated by commas or spaces: ``t``/``time``/``time_s`` for a
-        time column [s] (``time_ms`` [ms]) and ``x``, ``y``, ``z`` (or ``ax``, ``acc_x``, ...)
-        for acceleration columns.
-
-    Returns
-    -------
-    list of str
-        The names.
-
-    Raises
-    ------
-    InputError
-        Empty, or not a string / sequence of strings.
-    """
-    if isinstance(columns, str):
-        names = [c for c in re.split(r"[,;\s]+", columns.strip()) if c]
-    else:
-        try:
-            names = [str(c).strip() for c in columns]
-        except TypeError:
-            raise InputError(f"columns must be names like 'x,y,z' or 't,x,y,z', got {columns!r}") from None
-    if not names or any(not n for n in names):
-        raise InputError(f"columns must name every column, e.g. 'x,y,z' or 't,x,y,z', got {columns!r}")
-    return names
-
-
-def _data_line_numbers(path: Path, data_line: int) -> list[int]:
-    """Line number of every data row (non-blank, non-comment line from `data_line` on)."""
-    numbers = []
-    with open(path, encoding="utf-8-sig", errors="replace") as fh:
-        for lineno, line in enumerate(fh, start=1):
-            if lineno < data_line:
-                continue
-            stripped = line.strip()
-            if stripped and not stripped.startswith("#"):
-                numbers.append(lineno)
-    return numbers
-
-
-def _read_csv_rows(path: Path, layout: _CsvLayout) -> _Table:
-    """The precise reader: every row and cell checked, the first problem named by line and column."""
-    try:
-        text = path.read_text(encoding="utf-8-sig")
-    except UnicodeDecodeError:
-        raise InputError(f"{path.name!r} is not a UTF-8 text file; export the record as CSV text") from None
-    except OSError as exc:
-        raise InputError(f"cannot read {str(path)!r} ({exc.strerror}); check the file's permissions") from None
-
-    fs_file, units_file = layout.fs, layout.units
-    rows: list[tuple[int, list[str]]] = []
-    for lineno, line in enumerate(text.splitlines(), start=1):
-        if lineno < layout.data_line:
-            continue
-        stripped = line.strip()
-        if not stripped:
-            continue
-        if stripped.startswith("#"):
-            m = _COMMENT_KV.match(stripped)
-            if m:
-                key = m.group(1).strip().lower().replace(" ", "_")
-                value = m.group(2)
-                if key in _FS_NAMES:
-                    value = re.sub(r"(?i)\s*(hz|1/s|samples/s|sps)$", "", value)
-                    fs_file = _positive_rate(value, f"line {lineno} of {path.name!r}")
-                elif key in ("units", "unit", "acceleration_units"):
-                    _accel_factor(value, f"line {lineno} of {path.name!r}")
-                    units_file = value
-            continue
-        rows.append((lineno, _split(stripped, layout.delimiter)))
-    if not rows:
-        raise InputError(f"{path.name!r} has a header but no data rows; check the file is the complete export")
-
-    labels = layout.labels
-    n_col = len(labels)
-    what = "the header has" if layout.first_data is None else "the columns name"
-    data = np.empty((len(rows), n_col))
-    for i, (lineno, fields) in enumerate(rows):
-        if len(fields) != n_col:
-            raise InputError(
-                f"{path.name!r}: line {lineno} has {len(fields)} fields but {what} {n_col}; "
-                f"fix the row or the {'header' if layout.first_data is None else 'columns'}"
-            )
-        for j, cell in enumerate(fields):
-            try:
-                data[i, j] = float(cell)
-            except ValueError:
-                kind = "an empty cell" if cell == "" else f"non-numeric value {cell!r}"
-                raise InputError(
-                    f"{path.name!r}: {kind} at line {lineno}, column {labels[j]!r}; "
-                    f"every data cell must be a number"
-                ) from None
-
-    line_of = [lineno for lineno, _ in rows]
-    table = _Table(axes={}, fs=fs_file, units=units_file,
-                   locate=lambda label, i: f"line {line_of[i]}, column {label!r}")
-    for j, (label, kind) in enumerate(zip(labels, layout.kinds)):
-        if kind[0] == "time":
-            table.time = data[:, j] * kind[1]
-            table.time_label = label
-            tokens = np.array([f[j].encode("ascii", "replace") for _, f in rows], dtype="S40")
-            table.time_allowance = 0.5 * _printed_resolution(tokens, data[:, j]) * kind[1]
-        else:
-            table.axes[kind[1]] = (data[:, j], kind[2], label)
-    return table
-
-
-def _split(line: str, delimiter: str | None) -> list[str]:
-    return [cell.strip() for cell in (line.split(delimiter) if delimiter else line.split())]
-
-
-def _is_number(text: str) -> bool:
-    try:
-        float(text)
-    except ValueError:
-        return False
-    return True
-
-
-def _printed_resolution(tokens: np.ndarray, values: np.ndarray) -> np.ndarray:
-    """Spacing of the last printed digit of each number of a column printed in one format.
-
-    The column's format is inferred from all its tokens: D, the most digits after the decimal
-    point (fixed notation, e.g. ``%.6f``: 1e-6 everywhere), and S, the most significant
-    digits (``%.9g``, which drops trailing zeros: 1e-6 at 100 s, 1e-10 at 0.05 s). A number
-    v is then known to max(10^-D, 10^(floor(log10|v|) - S + 1)).
-
-    `tokens` is a bytes array (numpy ``S`` dtype) of the printed numbers; it is analysed in
-    blocks with integer array operations, so a million-row column takes a fraction of a second.
-    """
-    max_decimals, max_significant = -np.inf, 0.0
-    for start in range(0, tokens.size, _FAST_CHUNK_ROWS):
-        d, s = _token_digits(tokens[start:start + _FAST_CHUNK_ROWS])
-        max_decimals, max_significant = max(max_decimals, d), max(max_significant, s)
-    finest_fixed = 10.0 ** -max_decimals
-    magnitude = np.floor(np.log10(np.abs(values), where=values != 0, out=np.full(values.shape, -np.inf)))
-    relative = 10.0 ** (magnitude - max(max_significant, 1.0) + 1.0)
-    return np.maximum(finest_fixed, relative)
-
-
-def _token_digits(tokens: np.ndarray) -> tuple[float, float]:
-    """Most decimals (digits after the point, less the exponent) and most significant digits.
-
-    Same counts as ``len(fraction) - exponent`` and ``len((whole + fraction).lstrip("0"))`` of
-    each token's mantissa after stripping its sign; computed with one pass per character
-    position over all tokens (positions are few, tokens many).
-    """
-    best_d, best_s = -np.inf, 0.0
-    length = np.strings.str_len(tokens)
-    has_e = (np.strings.find(tokens, b"e") >= 0) | (np.strings.find(tokens, b"E") >= 0)
-    if has_e.any():  # exponent notation: rare in time columns, done one by one
-        for token in tokens[has_e]:
-            mantissa, _, exponent = token.decode("ascii", "replace").lower().lstrip("+-").partition("e")
-            try:
-                shift = int(exponent) if exponent else 0
-            except ValueError:
-                shift = 0
-            whole, _, fraction = mantissa.partition(".")
-            best_d = max(best_d, len(fraction) - shift)
-            best_s = max(best_s, len((whole + fraction).lstrip("0")))
-        tokens, length = tokens[~has_e], length[~has_e]
-    if tokens.size == 0:
-        return best_d, best_s
-    width = max(int(length.max()), 1)
-    chars = np.ascontiguousarray(tokens.view(np.uint8).reshape(tokens.size, tokens.dtype.itemsize)[:, :width].T)
-    # chars[j] holds the j-th character of every token (0 past its end)
-    lead = ((chars[0] == ord("+")) | (chars[0] == ord("-"))).astype(np.int64)  # a leading sign is stripped
-    dot = length.astype(np.int64)
-    for j in range(width - 1, -1, -1):  # first "." of each token
-        np.copyto(dot, j, where=chars[j] == ord("."))
-    has_dot = dot < length
-    decimals = np.where(has_dot, length - dot - 1, 0)
-    # Significant digits: the digit count less the leading zeros. Digits that precede the first
-    # non-zero digit (skipping the point) are leading zeros.
-    first = length.astype(np.int64)
-    for j in range(width - 1, -1, -1):
-        c = chars[j]
-        significant_char = (c != ord("0")) & (c != ord(".")) & (c != 0)
-        if j == 0:
-            significant_char &= lead == 0
-        np.copyto(first, j, where=significant_char)
-    zeros = (first - lead) - (has_dot & (dot < first))
-    significant = (length - lead - has_dot) - zeros
-    return max(best_d, float(decimals.max())), max(best_s, float(significant.max()))
-
-
-def _check_duplicates(labels, kinds, where: str) -> None:
-    seen: dict[str, str] = {}
-    for label, kind in zip(labels, kinds):
-        key = "time" if kind[0] == "time" else kind[1]
-        if key in seen:
-            raise InputError(f"{where}: columns {seen[key]!r} and {label!r} both give {key}; keep one of them")
-        seen[key] = label
-
-
-# ------------------------------------------------------------------------- MAT / NPZ / NPY
-
-def _read_mat(path: Path) -> _Table:
+def _read_mat(path: Path) -> Table:
     from scipy.io import loadmat
 
     try:
@@ -693,7 +275,7 @@ def _read_mat(path: Path) -> _Table:
     return _named_arrays(variables, path, "variable")
 
 
-def _read_npz(path: Path) -> _Table:
+def _read_npz(path: Path) -> Table:
     try:
         with np.load(str(path), allow_pickle=False) as archive:
             variables = {k: archive[k] for k in archive.files}
@@ -702,7 +284,7 @@ def _read_npz(path: Path) -> _Table:
     return _named_arrays(variables, path, "array")
 
 
-def _read_npy(path: Path) -> _Table:
+def _read_npy(path: Path) -> Table:
     try:
         array = np.load(str(path), allow_pickle=False)
     except Exception as exc:
@@ -710,22 +292,22 @@ def _read_npy(path: Path) -> _Table:
     return _matrix(array, path, "the array")
 
 
-def _named_arrays(variables: dict, path: Path, word: str) -> _Table:
+def _named_arrays(variables: dict, path: Path, word: str) -> Table:
     if not variables:
         raise InputError(f"{path.name!r} is empty; save the axes x, y, z (and t or fs) in it")
-    table = _Table(axes={}, locate=lambda label, i: f"sample {i} of {word} {label!r}")
+    table = Table(axes={}, locate=lambda label, i: f"sample {i} of {word} {label!r}")
     time_key = None
     signals = {}
     for key, value in variables.items():
         lower = key.lower()
-        if lower in _FS_NAMES:
-            table.fs = _positive_rate(_scalar(value), f"{word} {key!r} of {path.name!r}")
+        if lower in FS_NAMES:
+            table.fs = positive_rate(_scalar(value), f"{word} {key!r} of {path.name!r}")
             continue
         if lower in ("units", "unit"):
             table.units = str(_scalar(value))
-            _accel_factor(table.units, f"{word} {key!r} of {path.name!r}")
+            accel_factor(table.units, f"{word} {key!r} of {path.name!r}")
             continue
-        kind = _classify(key)
+        kind = classify_column(key)
         if kind is None:
             signals[key] = value
             continue
@@ -767,7 +349,7 @@ def _named_arrays(variables: dict, path: Path, word: str) -> _Table:
     return table
 
 
-def _matrix(array, path: Path, what: str) -> _Table:
+def _matrix(array, path: Path, what: str) -> Table:
     a = np.asarray(array)
     if a.dtype.kind not in "iuf":
         raise InputError(f"{path.name!r}: {what} is not numeric (dtype {a.dtype}); save the accelerations as numbers")
@@ -778,7 +360,7 @@ def _matrix(array, path: Path, what: str) -> _Table:
             f"{path.name!r}: {what} has shape {a.shape}; give an N x 3 (x, y, z) or N x 4 (t, x, y, z) matrix"
         )
     a = a.astype(float)
-    table = _Table(axes={}, locate=lambda label, i: f"row {i}, column {label!r} of {what}")
+    table = Table(axes={}, locate=lambda label, i: f"row {i}, column {label!r} of {what}")
     offset = a.shape[1] - 3
     if offset:
         table.time = a[:, 0]
@@ -836,16 +418,16 @@ def export_csv(record: Record, path) -> Path:
     p = Path(os.fspath(path))
     if p.suffix.lower() != ".csv":
         raise InputError(f"export file {str(p)!r} must end in .csv; choose a .csv name")
-    lines = [f"# {_one_line(record.name)}"]
+    lines = [f"# {one_line(record.name)}"]
     meta = record.metadata
     if "model" in meta:
-        lines.append(f"# model = {_one_line(str(meta['model']))}")
+        lines.append(f"# model = {one_line(str(meta['model']))}")
     if "seed" in meta:
         lines.append(f"# seed = {meta['seed']}")
     if meta.get("status"):
-        lines.append(f"# status = {_one_line(str(meta['status']))}")
+        lines.append(f"# status = {one_line(str(meta['status']))}")
     if "source" in meta:
-        lines.append(f"# source = {_one_line(str(meta['source']))}")
+        lines.append(f"# source = {one_line(str(meta['source']))}")
     lines.append("# units = m/s^2")
     lines.append(f"# fs = {record.fs:.17g}")
     lines.append(",".join(("time_s",) + record.axes))
@@ -854,61 +436,3 @@ def export_csv(record: Record, path) -> Path:
     body = "\n".join(fmt % tuple(row) for row in columns.tolist())
     write_text_atomic(p, "\n".join(lines) + "\n" + body + "\n")
     return p
-
-
-def _one_line(text: str) -> str:
-    return " ".join(str(text).split())
-
-
-# ------------------------------------------------------------ helpers shared with other readers
-# Public names of the pieces of the CSV reader that other readers of sampled text data (e.g.
-# :mod:`platform_suspension.identification.test_data`) reuse.
-
-#: A column label with a unit tag in brackets or parentheses: ``"force [kN]"``, ``"x (g)"``;
-#: groups (label, tag).
-UNIT_TAG = _TAG
-#: A ``# key = value`` (or ``# key: value``) comment line; groups (key, value).
-COMMENT_KEY_VALUE = _COMMENT_KV
-
-
-def split_fields(line: str, delimiter: str | None) -> list[str]:
-    """Fields of one text line, stripped (`delimiter` None: split on whitespace)."""
-    return _split(line, delimiter)
-
-
-def is_number(text: str) -> bool:
-    """True when `text` parses as a float."""
-    return _is_number(text)
-
-
-def printed_resolution(tokens, values: np.ndarray) -> np.ndarray:
-    """Spacing of the last printed digit of each number of a column (see the CSV reader).
-
-    `tokens` are the printed numbers (strings or bytes, any sequence).
-    """
-    arr = np.asarray(tokens)
-    if arr.dtype.kind == "U":
-        arr = np.char.encode(arr, "ascii")
-    return _printed_resolution(arr.astype("S"), values)
-
-
-def rate_from_time(time: np.ndarray, allowance, name: str, locate) -> tuple[float, float]:
-    """Sampling rate from uniform, increasing time stamps, and its uncertainty [1/s].
-
-    Parameters
-    ----------
-    time : numpy.ndarray
-        Time stamps [s].
-    allowance : float or numpy.ndarray
-        Rounding allowance of each stamp [s] (half its printed resolution).
-    name : str
-        File name for messages.
-    locate : callable
-        ``locate(i)`` -> text saying where sample i is in the file (``"line 12, column 't'"``).
-
-    Raises
-    ------
-    InputError
-        Non-finite, repeated, decreasing or non-uniform time stamps.
-    """
-    return _rate_from_time(time, allowance, name, locate)

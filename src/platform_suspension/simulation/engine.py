@@ -20,7 +20,7 @@ from ..errors import InputError, SimulationError
 from ..models import SPRINGS_PER_UNIT, DamperModel
 from ..models.suspensions import CommandRangeWarning
 from . import kernels
-from ._numba_cache import call_kernel
+from .compiled_cache import call_kernel
 from .results import BatchMetrics, SimulationResult, StrokeResponse
 
 #: Integration rate (sample rate x sub-steps) every model gets at least [1/s]. Chosen from

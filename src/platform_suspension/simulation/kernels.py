@@ -94,7 +94,7 @@ from ..models.damper_model import (
     Z_MID_SIGNATURE,
 )
 from . import laws as _laws_module
-from ._numba_cache import flush_if_dependencies_changed, quiet_first_class_functions
+from .compiled_cache import flush_if_dependencies_changed, quiet_first_class_functions
 from .laws import law_force, law_prepare, law_static_offset, law_z_end, law_z_mid
 
 quiet_first_class_functions()

@@ -62,7 +62,7 @@ from ..models.bouc_wen import (
 from ..models.lugre import lugre_force_prepared, lugre_prepare, lugre_vector, lugre_z_update_prepared
 from ..models import bouc_wen as _bouc_wen_module
 from ..models import lugre as _lugre_module
-from ._numba_cache import flush_if_dependencies_changed
+from .compiled_cache import flush_if_dependencies_changed
 
 _NJIT = dict(cache=True, fastmath=False, nogil=True)
 

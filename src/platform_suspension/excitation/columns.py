@@ -1,0 +1,136 @@
+"""Columns of a sampled record file: names, unit tags, units, and the table they fill.
+
+The pieces every reader of sampled data shares (:mod:`.loaders`, :mod:`.text_files`, and the
+damper test reader of :mod:`platform_suspension.identification`): which column a label names
+(time or an axis, with its unit), the acceleration and time units, the rate checks, and the
+:class:`Table` a reader fills.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..errors import InputError
+
+STANDARD_GRAVITY = 9.80665
+"""Standard acceleration of gravity g_n [m/s^2] (exact, by definition)."""
+
+UNIFORM_RTOL = 1e-6  # of the time step
+
+ACCEL_UNITS = {
+    "m/s^2": 1.0, "m/s2": 1.0, "ms^-2": 1.0, "ms-2": 1.0, "m*s^-2": 1.0, "m.s^-2": 1.0,
+    "m/s/s": 1.0, "mps2": 1.0, "m/sec^2": 1.0,
+    "g": STANDARD_GRAVITY, "gn": STANDARD_GRAVITY, "g0": STANDARD_GRAVITY,
+    "mg": STANDARD_GRAVITY * 1e-3,
+    "mm/s^2": 1e-3, "mm/s2": 1e-3,
+    "cm/s^2": 1e-2, "cm/s2": 1e-2, "gal": 1e-2,
+}
+TIME_UNITS = {"s": 1.0, "sec": 1.0, "second": 1.0, "seconds": 1.0, "ms": 1e-3}
+TIME_NAMES = {"t": 1.0, "time": 1.0, "times": 1.0, "time_s": 1.0, "t_s": 1.0, "time_ms": 1e-3, "t_ms": 1e-3}
+FS_NAMES = ("fs", "sampling_rate", "sample_rate", "sampling_frequency", "fs_hz")
+AXIS_PATTERNS = (
+    re.compile(r"^(?:a|acc|accel|acceleration)?[_\-.]?([xyz])$"),
+    re.compile(r"^([xyz])[_\-.]?(?:a|acc|accel|acceleration)$"),
+)
+UNIT_TAG = re.compile(r"^(.*?)\s*[\[(]\s*([^\])]*?)\s*[\])]\s*$")
+
+
+@dataclass
+class Table:
+    """What a reader found, before checks common to every format."""
+
+    axes: dict  # axis -> (values, unit label or None, column label)
+    time: np.ndarray | None = None
+    time_allowance: np.ndarray | float = 0.0  # per-sample rounding allowance of `time` [s]
+    fs: float | None = None  # stated in the file
+    units: str | None = None  # stated in the file for all axes
+    locate: object = None  # callable(axis_label, sample index) -> "row r, column c" text
+    time_label: str = "time"
+
+
+def snap_rate(rate: float, uncertainty: float) -> float:
+    """The shortest decimal within `uncertainty` of `rate` (399.9999999996 -> 400)."""
+    for digits in range(0, 10):
+        candidate = round(rate, digits)
+        if abs(candidate - rate) <= uncertainty:
+            return float(candidate)
+    return rate
+
+
+def positive_rate(value, where: str) -> float:
+    try:
+        rate = float(value)
+    except (TypeError, ValueError):
+        raise InputError(f"sampling rate from {where} is not a number: {value!r}; give it in samples per second") from None
+    if not (np.isfinite(rate) and rate > 0):
+        raise InputError(f"sampling rate from {where} must be positive, got {value!r}; give it in samples per second")
+    return rate
+
+
+def same_unit(a: str, b: str) -> bool:
+    return accel_factor(a, "the file")[1] == accel_factor(b, "the units argument")[1]
+
+
+def normalise_unit(tag: str) -> str:
+    return (tag.strip().lower().replace(" ", "").replace("\u00b2", "^2").replace("**", "^")
+            .replace("\u00b7", "*"))
+
+
+def accel_factor(tag: str, where: str) -> tuple[float, str]:
+    """(factor to m/s^2, canonical unit) of an acceleration unit tag."""
+    key = normalise_unit(str(tag))
+    if key not in ACCEL_UNITS:
+        raise InputError(
+            f"unknown acceleration unit {tag!r} in {where}; use m/s^2 or g (also mg, mm/s^2, cm/s^2)"
+        )
+    canonical = {1.0: "m/s^2", STANDARD_GRAVITY: "g", STANDARD_GRAVITY * 1e-3: "mg", 1e-3: "mm/s^2", 1e-2: "cm/s^2"}
+    return ACCEL_UNITS[key], canonical[ACCEL_UNITS[key]]
+
+
+def classify_column(label: str):
+    """("time", factor) or ("axis", axis, unit tag or None) for a column name; None if neither."""
+    raw = label.strip().strip('"').strip("'")
+    tag = None
+    m = UNIT_TAG.match(raw)
+    if m:
+        raw, tag = m.group(1), m.group(2)
+    name = raw.strip().lower().replace(" ", "_")
+    if name in TIME_NAMES:
+        factor = TIME_NAMES[name]
+        if tag is not None:
+            key = normalise_unit(tag)
+            if key not in TIME_UNITS:
+                raise InputError(f"unknown time unit {tag!r} in column {label!r}; use s or ms")
+            factor = TIME_UNITS[key]
+        return ("time", factor)
+    for pattern in AXIS_PATTERNS:
+        m = pattern.match(name)
+        if m:
+            if tag is not None:
+                accel_factor(tag, f"column {label!r}")
+            return ("axis", m.group(1), tag)
+    return None
+
+
+def unknown_column(label: str, where: str) -> InputError:
+    return InputError(
+        f"{where}: column {label!r} is neither a time column nor an axis; name columns "
+        f"t/time/time_s and x, y, z (or ax, acc_x, ...), or remove it"
+    )
+
+
+def check_duplicates(labels, kinds, where: str) -> None:
+    seen: dict[str, str] = {}
+    for label, kind in zip(labels, kinds):
+        key = "time" if kind[0] == "time" else kind[1]
+        if key in seen:
+            raise InputError(f"{where}: columns {seen[key]!r} and {label!r} both give {key}; keep one of them")
+        seen[key] = label
+
+
+def one_line(text: str) -> str:
+    """`text` on one line, runs of whitespace (newlines included) as one space."""
+    return " ".join(str(text).split())
