@@ -44,6 +44,9 @@ CASES = {
     "passive": (Passive(4119.7, 1108.8), Passive(3691.4, 1169.1), default_plate_geometry, 2.0),
     "skyhook": (Skyhook(4119.7, 1500.0), Skyhook(3691.4, 3000.0), centre_dampers, 1.5),
     "mr": (MRBoucWen(3005.4, 1.08), MRLuGre(3010.7, 3.02), centre_dampers, 1.5),
+    # Command dynamics: a first-order lag of the command (Spencer's 1/190 s; 5 ms) on each damper.
+    "mr-lag": (MRBoucWen(3005.4, 1.08, command_lag=1.0 / 190.0), MRLuGre(3010.7, 3.02, command_lag=0.005),
+               centre_dampers, 1.5),
 }
 
 
@@ -60,7 +63,8 @@ def test_compiled_matches_reference_on_the_metrics(record, kind):
     assert m["rotation_rms_rad"] > 1e-5  # the offset centre of mass turns the plate
     scale = np.abs(reference.seat_relative_displacement).max()
     assert np.abs(compiled.seat_relative_displacement - reference.seat_relative_displacement).max() < 5e-3 * scale
-    np.testing.assert_allclose(compiled.static_equilibrium, reference.static_equilibrium, rtol=0, atol=1e-15)
+    # The reference solves the statics on its own equations (scipy root), not the kernels'.
+    np.testing.assert_allclose(compiled.static_equilibrium, reference.static_equilibrium, rtol=1e-9, atol=1e-15)
 
 
 def test_reference_stops_when_a_law_slides(record):
@@ -69,7 +73,17 @@ def test_reference_stops_when_a_law_slides(record):
         simulate_plate_reference(plate, record, 1.0, start=2.0, max_evaluations_per_sample=2)
 
 
-def test_reference_refuses_command_dynamics(record):
+def test_reference_refuses_a_pure_delay(record):
     plate = PlateSuspension(MRBoucWen(3000.0, 1.0, delay=0.01), Passive(3000.0, 1000.0))
     with pytest.raises(InputError, match="delay"):
         simulate_plate_reference(plate, record, 1.0)
+
+
+def test_preloaded_plate_equilibrium_is_found_independently(record):
+    # The Bouc-Wen accumulator preload k1 x0 shifts the plate: the reference's own root finder
+    # and the kernels' Newton agree on a non-trivial equilibrium.
+    plate = PlateSuspension(MRBoucWen(3005.4, 1.08, force_scale=1.0), Passive(3691.4, 1169.1))
+    compiled = simulate_plate(plate, record, 0.05, start=2.0)
+    reference = simulate_plate_reference(plate, record, 0.05, start=2.0)
+    assert abs(compiled.static_equilibrium[0]) > 1e-5
+    np.testing.assert_allclose(compiled.static_equilibrium, reference.static_equilibrium, rtol=1e-9, atol=1e-15)

@@ -33,6 +33,9 @@ UNIT_PAIRS = {
     "passive": (Passive(4119.7, 1108.8), Passive(3691.4, 1169.1)),
     "skyhook": (Skyhook(4119.7, 1500.0), Skyhook(3691.4, 1400.0)),
     "mr": mr_units(),
+    # Command dynamics: a 4 ms pure delay and a first-order lag (Spencer's 1/190 s in x).
+    "mr-delay-lag": (MRBoucWen(3005.4, 1.08, force_scale=0.05, delay=0.004, command_lag=1.0 / 190.0),
+                     MRLuGre(3010.7, 3.02, delay=0.004, command_lag=0.005)),
 }
 
 

@@ -23,12 +23,13 @@ attachment point, which its local skyhook law uses (Eq. 5-7 per damper).
 The scheme is that of the 1-DOF units (:mod:`~platform_suspension.simulation.kernels`),
 extended to several dampers: Hermite-interpolated base motion; S sub-steps per sample
 interval; classical RK4 on the mechanical state and the Bouc-Wen internal displacements; the
-stiff hysteretic variables by the units' own second-order updates (``kernels._z_mid``,
-``kernels._z_end``); each damper's switching law evaluated at the start of a sub-step from
+stiff hysteretic variables by the units' own second-order updates (the models' ``z_mid`` and
+``z_end`` laws); each damper's switching law evaluated at the start of a sub-step from
 its own point's motion and held, and where a damper's law differs at the end of the sub-step
 the sub-step is redone with each such damper switching at its own crossing (linear
-interpolation of the factor that changed sign); optional command delay (a delayed law is
-held over the sub-step) and first-order lag. The springs' resultant is computed from the
+interpolation of the factor that changed sign); optional command delay (a
+delayed law keeps the fraction of the sub-step at which it switched, and takes effect there,
+as on the unit) and first-order lag. The springs' resultant is computed from the
 layout's spring moments (exact for any layout; the cost does not grow with the springs). With
 the centre of mass at the centre of a symmetric layout the moments cancel exactly, theta
 stays 0 and each direction reproduces the 1-DOF unit (to rounding for passive units; for

@@ -496,8 +496,11 @@ def integrate_plate(models, flags, design, mass, inertia, params, spring_moments
     bm = np.empty(4)
     be = np.empty(4)
     switching = flags[0, 0] or flags[1, 0]
-    ring_size = max(delay_steps[0], delay_steps[1]) + 1
-    ring = np.zeros((nd, ring_size))
+    # Delay line of each damper's on-off law, as the unit's (kernels.integrate_unit): its value at
+    # the start of each sub-step and the fraction of the sub-step at which it switched (1: none).
+    ring_size = max(delay_steps[0], delay_steps[1]) + 2
+    ring_on = np.zeros((nd, ring_size))
+    ring_theta = np.ones((nd, ring_size))
     # The half-sample point lies at the end (even S) or the middle (odd S) of sub-step half_j.
     half_j = (substeps - 1) // 2
     half_at_end = substeps % 2 == 0
@@ -529,14 +532,30 @@ def integrate_plate(models, flags, design, mass, inertia, params, spring_moments
                 on0 = 1.0 if (flags[a, 0] and va0[i] * rd0[i] > 0.0) else 0.0
                 w[W_ON0, i] = on0
                 d = delay_steps[a]
+                on_b = on0
+                theta_a = 1.0
                 if d > 0:
-                    ring[i, step % (d + 1)] = on0
-                    on_a = ring[i, (step + 1) % (d + 1)] if step >= d else 0.0
+                    slot = step % ring_size
+                    ring_on[i, slot] = on0
+                    ring_theta[i, slot] = 1.0
+                    if step >= d:
+                        old = (step - d) % ring_size
+                        on_a = ring_on[i, old]
+                        theta_a = ring_theta[i, old]
+                        on_b = ring_on[i, (step - d + 1) % ring_size]
+                    else:
+                        on_a = 0.0
+                        on_b = 0.0
                 else:
                     on_a = on0
                 w[W_TARGET, i] = on_a * level[a]
-                w[W_TARGET_END, i] = w[W_TARGET, i]
-                w[W_SPLIT, i] = 1.0
+                if theta_a < 1.0 and on_b != on_a:
+                    # The delayed law switches inside this sub-step, at a known fraction.
+                    w[W_TARGET_END, i] = on_b * level[a]
+                    w[W_SPLIT, i] = theta_a
+                else:
+                    w[W_TARGET_END, i] = w[W_TARGET, i]
+                    w[W_SPLIT, i] = 1.0
                 w[W_C1, i] = w[W_LAG, i] if lag[a] > 0.0 else w[W_TARGET, i]
             if j == 0:
                 # The sample: outputs with the commands the law gives for the state here.
@@ -591,12 +610,17 @@ def integrate_plate(models, flags, design, mass, inertia, params, spring_moments
                 redo = False
                 for i in range(nd):
                     a = dm_axis[i]
-                    if not flags[a, 0] or delay_steps[a] > 0:
-                        continue  # a delayed law is held over the sub-step
+                    if not flags[a, 0]:
+                        continue
                     on_end = 1.0 if w[W_VABS, i] * w[W_RD4, i] > 0.0 else 0.0
                     if on_end != w[W_ON0, i]:
+                        theta = crossing_fraction(va0[i], rd0[i], w[W_VABS, i], w[W_RD4, i])
+                        if delay_steps[a] > 0:
+                            # A delayed law keeps the switch's fraction for when it takes effect.
+                            ring_theta[i, step % ring_size] = theta
+                            continue
                         w[W_TARGET_END, i] = on_end * level[a]
-                        w[W_SPLIT, i] = crossing_fraction(va0[i], rd0[i], w[W_VABS, i], w[W_RD4, i])
+                        w[W_SPLIT, i] = theta
                         redo = True
                 if redo:
                     st[:] = start

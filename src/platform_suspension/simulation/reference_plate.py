@@ -32,7 +32,7 @@ from ..errors import InputError, SimulationError
 from ..models.plate import PlateSuspension
 from ..models.plate import UNIT_AXES
 from .engine import damper_model_of
-from .plate import PlateResult, base_motion, design_row, equilibrium, layout_of
+from .plate import PlateResult, base_motion, design_row, layout_of
 
 _J = np.array([[0.0, -1.0], [1.0, 0.0]])  # J d: d turned by +90 degrees
 
@@ -51,8 +51,9 @@ class _PlateODE:
 
     def __init__(self, suspension: PlateSuspension, base: np.ndarray, fs: float):
         layout = layout_of(suspension)
-        if any(d > 0 for d in layout.delay) or np.any(layout.lag > 0):
-            raise InputError("the reference simulation has no command delay or lag; set delay and command_lag to 0")
+        if any(d > 0 for d in layout.delay):
+            raise InputError("the reference simulation has no pure command delay; set delay to 0 (a command_lag is "
+                             "modelled)")
         self.layout = layout
         self.design = design_row(suspension)
         # Each direction's damper model: the definition the compiled kernels read.
@@ -70,6 +71,9 @@ class _PlateODE:
         self.nd = layout.dm_axis.size
         self.sp_rows = np.arange(layout.sp_axis.size)
         self.dm_rows = np.arange(self.nd)
+        # Command lag: one first-order state per damper, I' = (target - I) / tau (0: none).
+        self.tau = layout.lag[layout.dm_axis]
+        self.lagged = np.flatnonzero(self.tau > 0.0)
 
     def base(self, t):
         """Cabin floor displacement (u, v) and velocity at `t`: the cubic Hermite interpolant of
@@ -93,25 +97,31 @@ class _PlateODE:
         v_point = (vc + om * JRd)[rows, axis]
         return (rc + Rd - d - w)[rows, axis], v_point - wd[axis], v_point, JRd[rows, axis]
 
-    def commands(self, rd, v_point):
-        """Each damper's command: its level (skyhook: 1) where its own law ``v_abs (v_abs - w') > 0`` holds."""
+    def commands(self, rd, v_point, lag_states=None):
+        """Each damper's target and applied command: its level (skyhook: 1) where its own law
+        ``v_abs (v_abs - w') > 0`` holds; the applied one is the lag state where there is a lag."""
         L = self.layout
         on = (v_point * rd > 0.0) & self.switching[L.dm_axis]
-        return on * self.levels[L.dm_axis]
+        target = on * self.levels[L.dm_axis]
+        applied = target.copy()
+        if lag_states is not None and self.lagged.size:
+            applied[self.lagged] = lag_states
+        return target, applied
 
-    def evaluate(self, t, state):
-        """Accelerations, theta'', y', z', damper forces and commands at `t`."""
+    def evaluate(self, t, state, base=None):
+        """Accelerations, theta'', y', z', damper forces and commands at `t` (or on `base`)."""
         L = self.layout
         nd = self.nd
         yint, z = state[6:6 + nd], state[6 + nd:6 + 2 * nd]
-        w, wd = self.base(t)
+        w, wd = self.base(t) if base is None else base
         # Springs: f = k delta along the fixed axis, applied at the attachment point.
         delta, _, _, lever = self.kinematics(L.sp_d, L.sp_axis, self.sp_rows, state, w, wd)
         f_s = self.sp_k * delta
         force = -(f_s @ self.sp_axes)
         moment = -(f_s @ lever)
         delta, rd, v_point, lever = self.kinematics(L.dm_d, L.dm_axis, self.dm_rows, state, w, wd)
-        cmd = self.commands(rd, v_point)
+        target, cmd = self.commands(rd, v_point, state[6 + 2 * nd:])
+        self.lag_rate = (target[self.lagged] - state[6 + 2 * nd:]) / self.tau[self.lagged]
         ydot = np.zeros(nd)
         zdot = np.zeros(nd)
         f_d = np.zeros(nd)
@@ -127,14 +137,43 @@ class _PlateODE:
         moment -= f_d @ lever
         return force / L.mass, moment / L.inertia, ydot, zdot, f_d, cmd
 
+    def rest_state(self, q):
+        """The plate held at rest at ``q = (x_c - u, y_c - v, theta)`` over a floor at rest:
+        the Bouc-Wen internal displacements at the deflections (y = delta), z = 0, no command."""
+        state = np.zeros(6 + 2 * self.nd + self.lagged.size)
+        state[0:3] = q
+        zero = np.zeros(2)
+        state[6:6 + self.nd] = self.kinematics(self.layout.dm_d, self.layout.dm_axis, self.dm_rows, state, zero,
+                                               zero)[0]
+        return state
+
+    def equilibrium(self):
+        """Static equilibrium ``(x_c - u, y_c - v, theta)`` [m, m, rad], solved here on this
+        module's own statics (scipy.optimize.root), independently of the compiled kernels'."""
+        from scipy.optimize import root
+
+        zero = (np.zeros(2), np.zeros(2))
+
+        def residual(q):
+            acc, alpha, *_ = self.evaluate(0.0, self.rest_state(q), base=zero)
+            return np.array([acc[0], acc[1], alpha])
+
+        sol = root(residual, np.zeros(3), method="hybr", options={"xtol": 1e-14})
+        # Judged by the residual (hybr may stop at rounding without declaring success): the
+        # accelerations left must be rounding-small against those of a 1 mm / 1 mrad offset.
+        scale = np.abs(residual(np.array([1e-3, 1e-3, 1e-3]))).max()
+        if not np.all(np.abs(residual(sol.x)) <= 1e-10 * scale):
+            raise SimulationError(f"reference static equilibrium not found: {sol.message}")
+        return sol.x
+
     def __call__(self, t, state):
         acc, alpha, ydot, zdot, _, _ = self.evaluate(t, state)
-        return np.concatenate([state[3:6], acc, [alpha], ydot, zdot])
+        return np.concatenate([state[3:6], acc, [alpha], ydot, zdot, self.lag_rate])
 
 
 #: Absolute tolerances per state: positions [m] and yaw [rad], velocities [m/s, rad/s], the
 #: Bouc-Wen internal displacement y [m] and the hysteretic variables z [m].
-_ATOL = {"position": 1e-9, "velocity": 1e-8, "y": 1e-9, "z": 1e-12}
+_ATOL = {"position": 1e-9, "velocity": 1e-8, "y": 1e-9, "z": 1e-12, "lag": 1e-9}
 
 
 def simulate_plate_reference(suspension: PlateSuspension, base, duration=None, *, start=0.0, method="LSODA",
@@ -144,7 +183,7 @@ def simulate_plate_reference(suspension: PlateSuspension, base, duration=None, *
     Parameters
     ----------
     suspension : PlateSuspension
-        The design (no command delay or lag).
+        The design (no pure command delay; a command lag is an ODE state per damper).
     base : Record or (AxisMotion, AxisMotion)
         Cabin floor motion in x and y.
     duration : float, optional
@@ -172,15 +211,15 @@ def simulate_plate_reference(suspension: PlateSuspension, base, duration=None, *
     arr, fs, t0 = base_motion(base, start, duration)
     ode = _PlateODE(suspension, arr, fs)
     L, nd = ode.layout, ode.nd
-    eq = equilibrium(L, ode.design)
+    eq = ode.equilibrium()
     n = arr.shape[1]
     period = 1.0 / fs
-    state0 = np.zeros(6 + 2 * nd)
+    n_lag = ode.lagged.size
+    state0 = np.zeros(6 + 2 * nd + n_lag)
     state0[0:2] = arr[[0, 2], 0] + eq[:2]
     state0[2] = eq[2]
     state0[3:5] = arr[[1, 3], 0]
-    rest = np.concatenate([eq, [0.0, 0.0, 0.0], np.zeros(2 * nd)])
-    defl_eq = ode.kinematics(L.dm_d, L.dm_axis, ode.dm_rows, rest, np.zeros(2), np.zeros(2))[0]
+    defl_eq = ode.rest_state(eq)[6:6 + nd]
     state0[6:6 + nd] = defl_eq  # Bouc-Wen internal displacement at rest: y = delta
 
     budget = int(max_evaluations_per_sample) * n
@@ -194,7 +233,8 @@ def simulate_plate_reference(suspension: PlateSuspension, base, duration=None, *
 
     t_end = (n - 1) * period
     try:
-        atol = np.repeat([_ATOL["position"], _ATOL["velocity"], _ATOL["y"], _ATOL["z"]], [3, 3, nd, nd])
+        atol = np.repeat([_ATOL["position"], _ATOL["velocity"], _ATOL["y"], _ATOL["z"], _ATOL["lag"]],
+                         [3, 3, nd, nd, n_lag])
         sol = solve_ivp(fun, (0.0, t_end), state0, method=method, rtol=rtol, atol=atol, max_step=period,
                         dense_output=True)
     except _BudgetExceeded as exc:
