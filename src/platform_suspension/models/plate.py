@@ -2,7 +2,7 @@
 
 The study compares its two-unit platform with an earlier variant (SPEC 7): one rectangular
 plate on ball bearings that translates in x and y and rotates about the vertical axis (yaw,
-angle theta), suspended to the cabin floor by spring and damper units. Its geometry is not
+angle theta), suspended to the cabin floor by spring and damper attachments. Its geometry is not
 published; :func:`default_plate_geometry` loads the assumed default from
 ``data/plate_3dof_default.toml``, where every number is given with its reason.
 
@@ -22,11 +22,11 @@ The unit is taken to stay aligned with its cabin axis (a unit long compared with
 travel, or one ending in a slider), so it transmits force along ``a_i`` only. For small
 theta, ``R(theta) - 1 ~ theta J`` with ``J d = (-d_y, d_x)``, which makes delta linear in
 ``q = (x_c, y_c, theta)``: ``delta_i ~ g_i . q - a_i . w`` with the row
-``g_i = (a_x, a_y, a_x (-d_y) + a_y d_x)`` (:func:`unit_jacobian`). The linear model
+``g_i = (a_x, a_y, a_x (-d_y) + a_y d_x)`` (:func:`attachment_jacobian`). The linear model
 ``M q'' + C q' + K q = ...`` has ``M = diag(m, m, J_c)``, ``K = sum k_i g_i g_i^T`` and
 ``C = sum c_i g_i g_i^T``.
 
-Sharing rule: the units of one direction together are the 1-DOF unit of the two-unit
+Sharing rule: the attachments of one direction together are the 1-DOF unit of the two-unit
 platform (SPEC 2, 3). The direction's total stiffness 4k is shared equally among its springs
 and its damping among its dampers, so that a plate whose centre of mass is at the centre of a
 symmetric layout translates exactly like the 1-DOF unit.
@@ -49,7 +49,7 @@ from .suspensions import SPRINGS_PER_UNIT, DamperSuspension, MRBoucWen, MRLuGre,
 DEFAULT_PLATE_GEOMETRY_FILE = Path(__file__).with_name("data") / "plate_3dof_default.toml"
 
 #: Cabin axes a unit can act along, and their unit vectors.
-UNIT_AXES = {"x": (1.0, 0.0), "y": (0.0, 1.0)}
+PLATE_AXES = {"x": (1.0, 0.0), "y": (0.0, 1.0)}
 
 
 def _point(value, what: str) -> tuple[float, float]:
@@ -158,7 +158,7 @@ class Attachment:
     point: tuple[float, float]
 
     def __post_init__(self) -> None:
-        if self.axis not in UNIT_AXES:
+        if self.axis not in PLATE_AXES:
             raise InputError(f"unit axis must be 'x' or 'y', got {self.axis!r}; a unit acts along one cabin axis")
         object.__setattr__(self, "point", _point(self.point, f"{self.axis} unit attachment point"))
 
@@ -176,7 +176,7 @@ class PlateGeometry:
     com : tuple of float
         Centre of mass in the plate frame, i.e. its offset from the plate centre [m].
     springs, dampers : tuple of Attachment
-        Spring and damper units; each direction needs at least one of each.
+        Spring and damper attachments; each direction needs at least one of each.
     seat_point : tuple of float
         Seat reference point, where x and y are evaluated (plate frame) [m].
     length, width : float
@@ -218,17 +218,17 @@ class PlateGeometry:
         object.__setattr__(self, "com", _point(self.com, "centre of mass"))
         object.__setattr__(self, "seat_point", _point(self.seat_point, "seat reference point"))
         for field in ("springs", "dampers"):
-            units = tuple(getattr(self, field))
-            if not all(isinstance(u, Attachment) for u in units):
+            attachments = tuple(getattr(self, field))
+            if not all(isinstance(u, Attachment) for u in attachments):
                 raise InputError(f"plate {field} must be Attachment(axis, point) entries; build them with Attachment")
-            object.__setattr__(self, field, units)
-            for axis in UNIT_AXES:
-                if not any(u.axis == axis for u in units):
+            object.__setattr__(self, field, attachments)
+            for axis in PLATE_AXES:
+                if not any(u.axis == axis for u in attachments):
                     raise InputError(f"the plate has no {field[:-1]} acting along {axis}; add at least one")
         # K = G^T diag(k) G is positive definite for positive k exactly when the rows of G span
         # R^3; when every spring's line of action passes through one point, G has rank 2 and
         # the plate rotates freely about that point.
-        g = unit_jacobian(self.springs, self.com)
+        g = attachment_jacobian(self.springs, self.com)
         s = np.linalg.svd(g, compute_uv=False)
         scale = max(1.0, float(np.max(np.abs(g))))
         if s[-1] <= 1e-9 * scale:
@@ -326,38 +326,38 @@ def default_plate_geometry() -> PlateGeometry:
 # --- small-angle linear model -------------------------------------------------------------
 
 
-def unit_jacobian(units: Sequence[Attachment], com) -> np.ndarray:
+def attachment_jacobian(attachments: Sequence[Attachment], com) -> np.ndarray:
     """Rows ``g_i`` of the small-angle unit deflections, ``delta_i ~ g_i . q - a_i . w``.
 
     Parameters
     ----------
-    units : sequence of Attachment
+    attachments : sequence of Attachment
         Springs or dampers.
     com : pair of float
         Centre of mass in the plate frame [m].
 
     Returns
     -------
-    numpy.ndarray, shape (n_units, 3)
-        ``g_i = (a_x, a_y, -a_x d_y + a_y d_x)`` with ``d = p_i - com``; units [-], [-], [m].
+    numpy.ndarray, shape (n_attachments, 3)
+        ``g_i = (a_x, a_y, -a_x d_y + a_y d_x)`` with ``d = p_i - com``; in [-], [-], [m].
     """
     ex, ey = com
     rows = []
-    for u in units:
-        ax, ay = UNIT_AXES[u.axis]
+    for u in attachments:
+        ax, ay = PLATE_AXES[u.axis]
         dx, dy = u.point[0] - ex, u.point[1] - ey
         rows.append((ax, ay, -ax * dy + ay * dx))
     return np.array(rows, dtype=float).reshape(-1, 3)
 
 
-def unit_shares(units: Sequence[Attachment], per_unit: int = 1) -> np.ndarray:
+def attachment_shares(attachments: Sequence[Attachment], per_unit: int = 1) -> np.ndarray:
     """Share of its direction's 1-DOF element that each unit carries.
 
-    Each of the ``N`` units acting along one axis carries ``per_unit / N`` of the 1-DOF unit's
+    Each of the ``N`` attachments acting along one axis carries ``per_unit / N`` of the 1-DOF unit's
     element: ``per_unit = 4`` for springs (each plate spring then has stiffness ``4k/N``,
     i.e. ``k`` with four springs per direction) and the 1-DOF unit's damper count for dampers.
     """
-    axes = [u.axis for u in units]
+    axes = [u.axis for u in attachments]
     return np.array([per_unit / axes.count(a) for a in axes], dtype=float)
 
 
@@ -366,8 +366,8 @@ def plate_mass_matrix(geometry: PlateGeometry) -> np.ndarray:
     return np.diag([geometry.mass, geometry.mass, geometry.yaw_inertia])
 
 
-def _per_axis(units: Sequence[Attachment], value_x: float, value_y: float) -> np.ndarray:
-    return np.array([value_x if u.axis == "x" else value_y for u in units], dtype=float)
+def _per_axis(attachments: Sequence[Attachment], value_x: float, value_y: float) -> np.ndarray:
+    return np.array([value_x if u.axis == "x" else value_y for u in attachments], dtype=float)
 
 
 def plate_stiffness_matrix(geometry: PlateGeometry, k_x: float, k_y: float) -> np.ndarray:
@@ -385,8 +385,8 @@ def plate_stiffness_matrix(geometry: PlateGeometry, k_x: float, k_y: float) -> n
     numpy.ndarray, shape (3, 3)
         [N/m], [N], [N m/rad] blocks for ``q = (x_c, y_c, theta)``.
     """
-    g = unit_jacobian(geometry.springs, geometry.com)
-    k = _per_axis(geometry.springs, k_x, k_y) * unit_shares(geometry.springs, SPRINGS_PER_UNIT)
+    g = attachment_jacobian(geometry.springs, geometry.com)
+    k = _per_axis(geometry.springs, k_x, k_y) * attachment_shares(geometry.springs, SPRINGS_PER_UNIT)
     return g.T @ (k[:, None] * g)
 
 
@@ -400,8 +400,8 @@ def plate_damping_matrix(geometry: PlateGeometry, c_x: float, c_y: float) -> np.
         Damping coefficient of the 1-DOF unit in x and y [N s/m], shared equally among the
         plate's dampers of that direction.
     """
-    g = unit_jacobian(geometry.dampers, geometry.com)
-    c = _per_axis(geometry.dampers, c_x, c_y) * unit_shares(geometry.dampers)
+    g = attachment_jacobian(geometry.dampers, geometry.com)
+    c = _per_axis(geometry.dampers, c_x, c_y) * attachment_shares(geometry.dampers)
     return g.T @ (c[:, None] * g)
 
 
@@ -460,7 +460,7 @@ class PlateSuspension:
     Each direction is a unit model of the two-unit platform (:class:`Passive`,
     :class:`Skyhook`, :class:`MRBoucWen`, :class:`MRLuGre`): its four springs of stiffness k
     (total 4k) are shared equally among the plate's springs of that direction, and its damping
-    among the plate's dampers of that direction (see :func:`unit_shares`). Every damper is
+    among the plate's dampers of that direction (see :func:`attachment_shares`). Every damper is
     switched by its own local skyhook law, with the absolute velocity of its own attachment
     point along its axis.
 
@@ -483,7 +483,7 @@ class PlateSuspension:
     geometry: PlateGeometry | None = None
 
     def __post_init__(self) -> None:
-        for axis in UNIT_AXES:
+        for axis in PLATE_AXES:
             unit = getattr(self, axis)
             if not isinstance(unit, _UNIT_MODELS):
                 raise InputError(
@@ -501,17 +501,17 @@ class PlateSuspension:
     @property
     def design_variables(self) -> tuple[str, ...]:
         """Names of the design variables, ``<unit variable>_<axis>``."""
-        return tuple(f"{name}_{axis}" for axis in UNIT_AXES for name in getattr(self, axis).design_variables)
+        return tuple(f"{name}_{axis}" for axis in PLATE_AXES for name in getattr(self, axis).design_variables)
 
     def design(self) -> dict[str, float]:
         """The design variables and their values."""
-        return {f"{name}_{axis}": float(value) for axis in UNIT_AXES
+        return {f"{name}_{axis}": float(value) for axis in PLATE_AXES
                 for name, value in getattr(self, axis).design().items()}
 
     def replace(self, **changes) -> "PlateSuspension":
         """A copy with design variables (``k_x=...``) or ``x``, ``y``, ``geometry`` changed."""
         fields = {name: changes.pop(name) for name in ("x", "y", "geometry") if name in changes}
-        per_axis: dict[str, dict[str, float]] = {axis: {} for axis in UNIT_AXES}
+        per_axis: dict[str, dict[str, float]] = {axis: {} for axis in PLATE_AXES}
         allowed = self.design_variables
         for name, value in changes.items():
             if name not in allowed:
@@ -528,7 +528,7 @@ class PlateSuspension:
     def spring_stiffnesses(self) -> np.ndarray:
         """Stiffness of each of the plate's springs, ``4k / N`` for N springs of its direction [N/m]."""
         g = self.geometry
-        return _per_axis(g.springs, self.x.k, self.y.k) * unit_shares(g.springs, SPRINGS_PER_UNIT)
+        return _per_axis(g.springs, self.x.k, self.y.k) * attachment_shares(g.springs, SPRINGS_PER_UNIT)
 
     def damper_shares(self) -> np.ndarray:
         """Share of its direction's unit damping each plate damper carries [-].
@@ -537,8 +537,8 @@ class PlateSuspension:
         over the number N of plate dampers of that direction.
         """
         g = self.geometry
-        per_unit = {axis: getattr(getattr(self, axis), "n_dampers", 1) for axis in UNIT_AXES}
-        counts = {axis: g.count("dampers", axis) for axis in UNIT_AXES}
+        per_unit = {axis: getattr(getattr(self, axis), "n_dampers", 1) for axis in PLATE_AXES}
+        counts = {axis: g.count("dampers", axis) for axis in PLATE_AXES}
         return np.array([per_unit[u.axis] / counts[u.axis] for u in g.dampers], dtype=float)
 
     def modes(self) -> PlateModes:

@@ -25,7 +25,7 @@ from types import MappingProxyType
 import numpy as np
 
 from ..errors import InputError
-from ..models.plate import DEFAULT_PLATE_GEOMETRY_FILE, UNIT_AXES, PlateGeometry, PlateSuspension, load_plate_geometry
+from ..models.plate import DEFAULT_PLATE_GEOMETRY_FILE, PLATE_AXES, PlateGeometry, PlateSuspension, load_plate_geometry
 from ..optimization import DesignVariable, OptimizationResult, Problem, design_columns
 from .base import OBJECTIVES, CaseOutcome, History, OptimisationUnit, OptimumRun, case_variables, check_templates, \
     check_window, mr_identity, unit_template
@@ -97,7 +97,7 @@ class PlatePlatform:
     """
 
     name = "plate-3dof"
-    directions = tuple(UNIT_AXES)
+    directions = tuple(PLATE_AXES)
     objectives = OBJECTIVES
     objective_keys = MappingProxyType({"f_acc": "total_value_m_s2", "f_disp": "rms_travel_m"})
     objective_note = OBJECTIVE_NOTE
@@ -132,7 +132,7 @@ class PlatePlatform:
         names = {c.suspension for c in study.cases}
         for name in names:
             have = {c.direction for c in study.cases if c.suspension == name}
-            missing = [a for a in UNIT_AXES if a not in have]
+            missing = [a for a in PLATE_AXES if a not in have]
             if missing:
                 raise InputError(f"{where}: suspension {name!r} has no direction {missing[0]}; "
                                  "the plate optimises x and y together, give [suspensions."
@@ -140,7 +140,7 @@ class PlatePlatform:
         check_templates(study, where)
 
     def record_axes(self, study) -> tuple[str, ...]:
-        return tuple(UNIT_AXES)
+        return tuple(PLATE_AXES)
 
     def units(self, study) -> tuple[OptimisationUnit, ...]:
         """One optimisation per suspension, over both directions."""
@@ -149,7 +149,7 @@ class PlatePlatform:
             if c.suspension not in seen:
                 seen.append(c.suspension)
         for name in seen:
-            cases = tuple(next(c for c in study.cases if c.suspension == name and c.direction == a) for a in UNIT_AXES)
+            cases = tuple(next(c for c in study.cases if c.suspension == name and c.direction == a) for a in PLATE_AXES)
             out.append(OptimisationUnit(name, cases))
         return tuple(out)
 
@@ -173,7 +173,7 @@ class PlatePlatform:
         ----------
         .. [1] The study, Eq. 27-30.
         """
-        missing = [axis for axis in UNIT_AXES if axis not in record.axes]
+        missing = [axis for axis in PLATE_AXES if axis not in record.axes]
         if missing:
             raise InputError(f"excitation {record.name!r} has no {', '.join(missing)} axis; "
                              "the plate needs x and y accelerations")

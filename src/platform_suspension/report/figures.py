@@ -116,25 +116,23 @@ def plot_time_histories(runs: Mapping[str, object], direction: str, window: tupl
     return fig
 
 
-def skyhook_force(velocity, relative_velocity, c_sky: float):
-    """Conventional skyhook force ``F = c_sky x'`` when ``x' (x' - u') > 0``, else 0 (Eq. 3-7) [N].
+def skyhook_force_surface(velocity, relative_velocity, c_sky: float) -> np.ndarray:
+    """The skyhook model's force [N] over a grid of absolute and relative velocities [m/s].
 
-    Parameters
-    ----------
-    velocity : array_like
-        Absolute platform velocity x' [m/s].
-    relative_velocity : array_like
-        Relative velocity x' - u' [m/s].
-    c_sky : float
-        Skyhook damping [N s/m].
-
-    References
-    ----------
-    .. [1] The study, Eq. 3-7.
+    The force law and the on-off command law of the model's definition
+    (:data:`platform_suspension.models.SKYHOOK`: ``c_sky x'`` while ``x' (x' - u') > 0``,
+    else 0; Eq. 3-7), evaluated point by point.
     """
+    from ..models import PARAMETER_VECTOR_SIZE, SKYHOOK
+
+    p = (0.0,) * PARAMETER_VECTOR_SIZE
+    on, off = SKYHOOK.prepare(p, 1.0), SKYHOOK.prepare(p, 0.0)
     v = np.asarray(velocity, dtype=float)
     r = np.asarray(relative_velocity, dtype=float)
-    return np.where(v * r > 0.0, c_sky * v, 0.0)
+    out = np.empty(np.broadcast(v, r).shape)
+    for i, (vi, ri) in enumerate(zip(np.broadcast_to(v, out.shape).flat, np.broadcast_to(r, out.shape).flat)):
+        out.flat[i] = SKYHOOK.force(p, on if vi * ri > 0.0 else off, 0.0, ri, vi, c_sky, 0.0, 0.0)[0]
+    return out
 
 
 def plot_skyhook_force_surface(c_sky: float, velocity_max: float = 0.05, relative_velocity_max: float = 0.05,
@@ -157,7 +155,7 @@ def plot_skyhook_force_surface(c_sky: float, velocity_max: float = 0.05, relativ
     v = np.linspace(-velocity_max, velocity_max, 81)
     r = np.linspace(-relative_velocity_max, relative_velocity_max, 81)
     V, R = np.meshgrid(v, r, indexing="ij")
-    F = skyhook_force(V, R, c_sky)
+    F = skyhook_force_surface(V, R, c_sky)
     fig = Figure(figsize=(7.0, 5.5), layout="constrained")
     ax = fig.add_subplot(projection="3d")
     ax.plot_surface(V, R, F, cmap="viridis", linewidth=0, antialiased=True, rstride=1, cstride=1)

@@ -64,39 +64,16 @@ from typing import Mapping
 import numpy as np
 
 from ..errors import InputError, SimulationError
-from ..models.plate import UNIT_AXES, PlateSuspension, unit_jacobian, unit_shares
+from ..models.plate import PLATE_AXES, PlateSuspension, attachment_jacobian, attachment_shares
 from ..models.suspensions import SPRINGS_PER_UNIT, CommandRangeWarning
 from . import kernels
 from .compiled_cache import call_kernel
 from .engine import damper_model_of, default_substeps, diverged_message, kernel_model
-from .plate_kernels import (
-    D_K,
-    D_LEVEL,
-    D_SIZE,
-    M_SIZE,
-    OUT_ALPHA,
-    OUT_COM_X,
-    OUT_COM_Y,
-    OUT_FIXED,
-    OUT_OMEGA,
-    OUT_SEAT_ACC_X,
-    OUT_SEAT_ACC_Y,
-    OUT_SEAT_X,
-    OUT_SEAT_Y,
-    OUT_THETA,
-    P_ABSOLUTE_VELOCITY,
-    P_COMMAND,
-    P_DEFLECTION,
-    P_FORCE,
-    P_RELATIVE_VELOCITY,
-    P_ROWS,
-    S_SIZE,
-    S_THETA,
-    S_X,
-    S_Y,
-    integrate_plate,
-    integrate_plate_batch,
-    static_equilibrium,
+from .plate_kernels import M_SIZE, integrate_plate, integrate_plate_batch, static_equilibrium
+from .plate_layout import (
+    D_K, D_LEVEL, D_SIZE, OUT_ALPHA, OUT_COM_X, OUT_COM_Y, OUT_FIXED, OUT_OMEGA, OUT_SEAT_ACC_X, OUT_SEAT_ACC_Y,
+    OUT_SEAT_X, OUT_SEAT_Y, OUT_THETA, P_ABSOLUTE_VELOCITY, P_COMMAND, P_DEFLECTION, P_FORCE,
+    P_RELATIVE_VELOCITY, P_ROWS, S_SIZE, S_THETA, S_X, S_Y,
 )
 from .plate_results import PlateMetrics, PlateResult, SeatMotion
 
@@ -132,7 +109,7 @@ def layout_of(suspension: PlateSuspension) -> _Layout:
             "build one with PlateSuspension(x=..., y=...)"
         )
     g = suspension.geometry
-    units = [getattr(suspension, axis) for axis in UNIT_AXES]
+    units = [getattr(suspension, axis) for axis in PLATE_AXES]
     described = [kernel_model(u) for u in units]
     # Per axis: the damper's laws, its flags, and its parameter vector (one length for all
     # models), indexed by the axis in the kernels. Both axes in one form: built-in codes when
@@ -151,7 +128,7 @@ def layout_of(suspension: PlateSuspension) -> _Layout:
 
     sp_axis, sp_d = pack(g.springs)
     dm_axis, dm_d = pack(g.dampers)
-    sp_share = unit_shares(g.springs, SPRINGS_PER_UNIT)
+    sp_share = attachment_shares(g.springs, SPRINGS_PER_UNIT)
     moments = np.zeros((2, M_SIZE))
     for a in range(2):
         sel = sp_axis == a
@@ -174,7 +151,7 @@ def equilibrium(layout: _Layout, design: np.ndarray) -> np.ndarray:
 
 def design_row(suspension: PlateSuspension) -> np.ndarray:
     row = np.empty(D_SIZE)
-    for a, axis in enumerate(UNIT_AXES):
+    for a, axis in enumerate(PLATE_AXES):
         unit = getattr(suspension, axis)
         row[2 * a + D_K] = unit.k
         row[2 * a + D_LEVEL] = unit.level
@@ -203,10 +180,10 @@ def plate_substeps(suspension: PlateSuspension, fs: float) -> int:
     """
     g = suspension.geometry
     shares = suspension.damper_shares()
-    rows = unit_jacobian(g.dampers, g.com)
+    rows = attachment_jacobian(g.dampers, g.com)
     m_inv_sqrt = 1.0 / np.sqrt([g.mass, g.mass, g.yaw_inertia])
     n = 1
-    for axis in UNIT_AXES:
+    for axis in PLATE_AXES:
         unit = getattr(suspension, axis)
         sel = np.array([u.axis == axis for u in g.dampers])
         gs = rows[sel] * m_inv_sqrt
@@ -360,7 +337,7 @@ def _candidate_rows(suspension: PlateSuspension, designs: Mapping) -> np.ndarray
         base_name, axis = name.rsplit("_", 1)
         a = 0 if axis == "x" else 1
         rows[:, 2 * a + (D_K if base_name == "k" else D_LEVEL)] = arr
-    for a, axis in enumerate(UNIT_AXES):
+    for a, axis in enumerate(PLATE_AXES):
         unit = getattr(suspension, axis)
         k, level = rows[:, 2 * a + D_K], rows[:, 2 * a + D_LEVEL]
         level_name = f"{unit.design_variables[1]}_{axis}"

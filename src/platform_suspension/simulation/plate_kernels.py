@@ -19,22 +19,11 @@ from . import laws as laws_module
 from .compiled_cache import flush_if_dependencies_changed
 from .kernels import CODE, LAWS, crossing_fraction, hermite_at, lagged_command, prepare, select
 from .laws import law_force, law_z_end, law_z_mid
-
-# Design row of one candidate: the 1-DOF unit's spring stiffness k (one of four) and damping
-# level (c, c_sky or command) per direction.
-D_K, D_LEVEL = 0, 1  # + 2 * axis
-D_SIZE = 4
-
-# Rows of the stored history (then P_ROWS rows per damper from OUT_FIXED on).
-OUT_SEAT_X, OUT_SEAT_Y, OUT_SEAT_ACC_X, OUT_SEAT_ACC_Y = 0, 1, 2, 3
-OUT_THETA, OUT_OMEGA, OUT_ALPHA, OUT_COM_X, OUT_COM_Y = 4, 5, 6, 7, 8
-OUT_FIXED = 9
-P_FORCE, P_DEFLECTION, P_RELATIVE_VELOCITY, P_ABSOLUTE_VELOCITY, P_COMMAND = 0, 1, 2, 3, 4
-P_ROWS = 5
-
-# Sums returned per run: squared seat relative displacement in x and y, squared rotation.
-S_X, S_Y, S_THETA = 0, 1, 2
-S_SIZE = 3
+from .plate_layout import (
+    D_K, D_LEVEL, OUT_ALPHA, OUT_COM_X, OUT_COM_Y, OUT_FIXED, OUT_OMEGA, OUT_SEAT_ACC_X, OUT_SEAT_ACC_Y,
+    OUT_SEAT_X, OUT_SEAT_Y, OUT_THETA, P_ABSOLUTE_VELOCITY, P_COMMAND, P_DEFLECTION, P_FORCE,
+    P_RELATIVE_VELOCITY, P_ROWS, S_THETA, S_X, S_Y,
+)
 
 _NJIT = dict(cache=True, fastmath=False, nogil=True)
 
@@ -56,7 +45,7 @@ INTEGRATE_PLATE_BATCH = [nt.none(
 # --------------------------------------------------------------------------- kernels
 
 @njit(**_NJIT)
-def _unit_kinematics(axis, dx, dy, cth, sth, xc, yc, vx, vy, om, ubx, uby, vbx, vby):
+def _attachment_kinematics(axis, dx, dy, cth, sth, xc, yc, vx, vy, om, ubx, uby, vbx, vby):
     """Deflection, its rate, absolute velocity along the axis and lever arm of one unit."""
     rx = cth * dx - sth * dy
     ry = sth * dx + cth * dy
@@ -110,7 +99,7 @@ W_ROWS = 27
 def _kinematics(dm_axis, dm_d, cth, sth, xc, yc, vx, vy, om, ubx, uby, vbx, vby, r, rd, vabs, lever):
     """Deflection, relative velocity, absolute velocity and lever arm of every damper."""
     for i in range(dm_axis.shape[0]):
-        r[i], rd[i], vabs[i], lever[i] = _unit_kinematics(dm_axis[i], dm_d[i, 0], dm_d[i, 1], cth, sth, xc, yc,
+        r[i], rd[i], vabs[i], lever[i] = _attachment_kinematics(dm_axis[i], dm_d[i, 0], dm_d[i, 1], cth, sth, xc, yc,
                                                           vx, vy, om, ubx, uby, vbx, vby)
 
 
@@ -274,23 +263,6 @@ def _advance(models, design, mass, inertia, params, cc_off, cc_on, spring_moment
 
 
 @njit(**_NJIT)
-def _solve3(h, b):
-    """Solution of the 3x3 system h x = b (Cramer's rule; h is a regular stiffness matrix)."""
-    det = (h[0, 0] * (h[1, 1] * h[2, 2] - h[1, 2] * h[2, 1])
-           - h[0, 1] * (h[1, 0] * h[2, 2] - h[1, 2] * h[2, 0])
-           + h[0, 2] * (h[1, 0] * h[2, 1] - h[1, 1] * h[2, 0]))
-    x = np.empty(3)
-    for c in range(3):
-        m = h.copy()
-        for r in range(3):
-            m[r, c] = b[r]
-        x[c] = (m[0, 0] * (m[1, 1] * m[2, 2] - m[1, 2] * m[2, 1])
-                - m[0, 1] * (m[1, 0] * m[2, 2] - m[1, 2] * m[2, 0])
-                + m[0, 2] * (m[1, 0] * m[2, 1] - m[1, 1] * m[2, 0])) / det
-    return x
-
-
-@njit(**_NJIT)
 def _rest_acceleration(q, models, design, mass, inertia, params, cc_off, cc_on, spring_moments, dm_axis, dm_d,
                        dm_share, out, w):
     """Accelerations of the plate held at rest at ``q = (x_c - u, y_c - v, theta)`` (base at 0).
@@ -334,7 +306,7 @@ def _equilibrium_solve(models, design, mass, inertia, params, cc_off, cc_on, spr
                                dm_d, dm_share, shifted, w)
             for r in range(3):
                 jac[r, j] = (shifted[r] - res[r]) / _EQ_STEP
-        dq = _solve3(jac, -res)
+        dq = np.linalg.solve(jac, -res)
         q += dq
         _rest_acceleration(q, models, design, mass, inertia, params, cc_off, cc_on, spring_moments, dm_axis, dm_d,
                            dm_share, res, w)
@@ -419,7 +391,7 @@ def integrate_plate(models, flags, design, mass, inertia, params, spring_moments
     mass, inertia : float
         Mass [kg] and yaw inertia about the centre of mass [kg m^2].
     params : tuple of two tuples of float
-        Damper parameter vectors of the x and y dampers (forces.py layout).
+        Damper parameter vectors of the x and y dampers (their models' layout).
     spring_moments : numpy.ndarray, shape (2, 6)
         Per axis, sums over its springs of s, s d_x, s d_y, s d_x^2, s d_y^2, s d_x d_y, with s
         the spring's share of the unit's stiffness k (4 / N) and d its attachment point

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import InputError
-from ..models.plate import UNIT_AXES, PlateSuspension
+from ..models.plate import PLATE_AXES, PlateSuspension
 from .kernels import sum_of_squares
 
 @dataclass(frozen=True)
@@ -179,7 +179,7 @@ class PlateResult:
 
     def seat_motion(self, axis: str) -> SeatMotion:
         """The seat's motion along ``"x"`` or ``"y"``, in the form of a 1-DOF unit's result."""
-        if axis not in UNIT_AXES:
+        if axis not in PLATE_AXES:
             raise InputError(f"axis must be 'x' or 'y', got {axis!r}")
         i = 0 if axis == "x" else 1
         return SeatMotion(self.time, self.base_displacement[i] + self.seat_relative_displacement[i],
@@ -213,7 +213,7 @@ class PlateResult:
             if len(axes) != 3:
                 raise InputError(f"plot needs three axes, got {len(axes)}; pass three or none")
             fig = axes[0].figure
-        for i, axis in enumerate(UNIT_AXES):
+        for i, axis in enumerate(PLATE_AXES):
             axes[0].plot(self.time, 1e3 * self.seat_relative_displacement[i], lw=0.8, label=f"seat {axis}")
             axes[1].plot(self.time, self.seat_acceleration[i], lw=0.8, label=f"seat {axis}")
         axes[2].plot(self.time, 1e3 * self.rotation, lw=0.8)

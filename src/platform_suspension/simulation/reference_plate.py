@@ -30,7 +30,7 @@ from scipy.integrate import solve_ivp
 
 from ..errors import InputError, SimulationError
 from ..models.plate import PlateSuspension
-from ..models.plate import UNIT_AXES
+from ..models.plate import PLATE_AXES
 from .engine import damper_model_of
 from .plate import PlateResult, base_motion, design_row, layout_of
 
@@ -57,7 +57,7 @@ class _PlateODE:
         self.layout = layout
         self.design = design_row(suspension)
         # Each direction's damper model: the definition the compiled kernels read.
-        self.dampers = [damper_model_of(getattr(suspension, axis)) for axis in UNIT_AXES]
+        self.dampers = [damper_model_of(getattr(suspension, axis)) for axis in PLATE_AXES]
         self.levels = np.array([self.design[2 * a + 1] if self.dampers[a].level == "command" else 1.0
                                 for a in range(2)])
         self.switching = np.array([d.switching for d in self.dampers])
