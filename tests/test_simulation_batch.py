@@ -135,11 +135,33 @@ def test_commands_above_the_identified_range_warn_with_the_excess(record):
 
 
 def test_divergence_is_a_simulation_error_naming_the_design(record):
-    # c / m = 1e6 1/s with a 1.25 ms sub-step: explicit RK4 is unstable, by construction.
+    # c / m = 1e6 1/s with a forced 1.25 ms sub-step: explicit RK4 is unstable, by construction.
     with pytest.raises(SimulationError, match=r"Passive\(k=1000 N/m, c=1e\+06 N s/m\) diverged at t = .*\(substeps=4 or more\)"):
-        simulate(Passive(1000.0, 1e6), 1.0, record.axis("x"), 2.0)
+        simulate(Passive(1000.0, 1e6), 1.0, record.axis("x"), 2.0, substeps=2)
     with pytest.raises(SimulationError, match=r"candidate 1: Passive\(k=1000 N/m, c=1e\+06"):
-        simulate_batch(Passive(1000.0, 1.0), {"c": [10.0, 1e6]}, 1.0, record.axis("x"), 2.0)
+        simulate_batch(Passive(1000.0, 1.0), {"c": [10.0, 1e6]}, 1.0, record.axis("x"), 2.0, substeps=2)
+
+
+def test_a_near_rigid_damper_gets_enough_default_substeps_and_the_rest_keep_theirs(record):
+    from platform_suspension.simulation import default_substeps
+    from platform_suspension.simulation.engine import MAX_STEP_RATE_PRODUCT
+
+    base = record.axis("x")
+    stiff = Passive(4000.0, 1e6)
+    n = default_substeps(stiff, 220.0, base.fs)
+    assert n % 2 == 0 and (1e6 / 220.0) / (base.fs * n) <= MAX_STEP_RATE_PRODUCT
+    run = simulate(stiff, 220.0, base, 2.0)
+    assert run.substeps == n and np.all(np.isfinite(run.acceleration))
+    # Near-rigid: the platform follows the floor.
+    assert np.sqrt(np.mean(run.relative_displacement ** 2)) < 0.02 * np.sqrt(np.mean(base.displacement ** 2))
+    # The study's designs keep the model's default (2 at 400 samples/s), single and batch alike.
+    assert default_substeps(Passive(3000.0, 3000.0), 170.0, base.fs) == 2
+    batch = simulate_batch(Passive(4000.0, 1.0), {"c": [1000.0, 1e6]}, 220.0, base, 2.0)
+    assert np.all(np.isfinite(batch.weighted_rms_acceleration))
+    alone = simulate(Passive(4000.0, 1e6), 220.0, base, 2.0).metrics()
+    assert batch.weighted_rms_acceleration[1] == alone.weighted_rms_acceleration
+    small = simulate_batch(Passive(4000.0, 1.0), {"c": [500.0, 3000.0]}, 220.0, base, 2.0)
+    assert small.weighted_rms_acceleration[0] == simulate(Passive(4000.0, 500.0), 220.0, base, 2.0).metrics().weighted_rms_acceleration
 
 
 def test_plot_shows_displacement_acceleration_and_force(record):

@@ -78,12 +78,37 @@ def _design_vector(suspension, mass: float) -> tuple:
     return (float(mass), float(suspension.total_stiffness), suspension.level, float(suspension.n_dampers))
 
 
-def default_substeps(suspension, mass: float, fs: float) -> int:
+def viscous_rate(suspension, mass: float, level=None) -> float:
+    """Damping rate ``n_dampers c / m`` of a viscous design (c or c_sky) [1/s]; 0 for an MR model.
+
+    RK4 on ``x'' = -(c / m) (x' - u')`` is stable for ``h c / m < 2.78``; the default sub-steps
+    keep ``h c / m`` at most :data:`MAX_STEP_RATE_PRODUCT`.
+
+    Parameters
+    ----------
+    suspension : Passive, Skyhook, MRBoucWen, MRLuGre or DamperSuspension
+    mass : float
+        Platform mass [kg].
+    level : float or array_like, optional
+        Damping coefficient(s) [N s/m] to use instead of the design's (a batch's candidates).
+    """
+    model = damper_model_of(suspension)
+    if model.level not in ("c", "c_sky"):
+        return 0.0
+    value = suspension.level if level is None else np.max(np.asarray(level, dtype=float))
+    return float(max(0.0, value) * float(suspension.n_dampers) / mass)
+
+
+def default_substeps(suspension, mass: float, fs: float, level=None) -> int:
     """Integration sub-steps per sample interval used when none are given.
 
     The number depends on the model type, its parameter set and force-size factor, the mass
-    and the sampling rate, but not on the design variables (k, c, c_sky, command), so that
-    every candidate of a batch and a single run of it are integrated identically.
+    and the sampling rate; the design variables (k, c, c_sky, command) enter only where a
+    viscous design's damping rate ``c / m`` (:func:`viscous_rate`) needs more sub-steps than
+    the rest allows (a near-rigid damper, e.g. c = 1e6 N s/m on 220 kg). A batch uses the
+    largest rate over its candidates (`level`), so a batch and a single run of one of its
+    candidates are bit-identical whenever no candidate needs more than the model's default
+    sub-steps, true for every interval of the study's files (there h c / m < 0.03).
 
     Parameters
     ----------
@@ -97,7 +122,7 @@ def default_substeps(suspension, mass: float, fs: float) -> int:
     Returns
     -------
     int
-        ``max(ceil(rate / fs), ceil(lambda / (0.5 fs)))`` rounded up to an even number, with
+        ``max(ceil(rate / fs), ceil(lambda / (0.5 fs)), ceil((c / m) / (0.5 fs)))`` rounded up to an even number, with
         rate :data:`INTEGRATION_RATE` and lambda the fastest mechanical rate the damper model
         states at the top of its parameter set's command range (``DamperModel.fastest_rate``;
         Bouc-Wen: c1/m; LuGre: the bristle stick frequency and damping rate). Even, so that the half-sample instants
@@ -110,12 +135,15 @@ def default_substeps(suspension, mass: float, fs: float) -> int:
     n = math.ceil(INTEGRATION_RATE / fs - 1e-9)
     rate = suspension.fastest_rate(mass)
     n = max(n, math.ceil(rate / (MAX_STEP_RATE_PRODUCT * fs) - 1e-9), 1)
+    rate = viscous_rate(suspension, mass, level)
+    if rate > MAX_STEP_RATE_PRODUCT * fs * n:  # only then: every other default stays exactly as it was
+        n = math.ceil(rate / (MAX_STEP_RATE_PRODUCT * fs) - 1e-9)
     return int(n + n % 2)
 
 
-def _substeps(substeps, suspension, mass, fs) -> int:
+def _substeps(substeps, suspension, mass, fs, level=None) -> int:
     if substeps is None:
-        return default_substeps(suspension, mass, fs)
+        return default_substeps(suspension, mass, fs, level)
     if isinstance(substeps, bool) or not isinstance(substeps, (int, np.integer)) or substeps < 1:
         raise InputError(f"substeps must be a whole number >= 1, got {substeps!r}")
     return int(substeps)
@@ -290,8 +318,8 @@ def simulate_batch(suspension, designs, mass, base, duration=None, *, start=0.0,
     start : float, default 0
         Start time within the record [s].
     substeps : int, optional
-        Integration sub-steps per sample interval; default :func:`default_substeps` (which
-        does not depend on the design variables).
+        Integration sub-steps per sample interval; default :func:`default_substeps` with the
+        largest damping rate of the candidates (the model's default whenever that needs no more).
     weighting : str, default "Wd"
         ISO 2631-1 weighting of the acceleration for f_acc.
 
@@ -331,10 +359,10 @@ def simulate_batch(suspension, designs, mass, base, duration=None, *, start=0.0,
     mass = _mass(mass)
     arrays, n_cand = _candidate_arrays(suspension, designs)
     window, u, ud, fs, t0 = _base_window(base, start, duration)
-    substeps = _substeps(substeps, suspension, mass, fs)
     level_name = suspension.level_variable
     k = arrays.get("k", np.full(n_cand, float(suspension.k)))
     level = arrays.get(level_name, np.full(n_cand, float(getattr(suspension, level_name))))
+    substeps = _substeps(substeps, suspension, mass, fs, level)
     if np.any(k <= 0):
         bad = int(np.flatnonzero(k <= 0)[0])
         raise InputError(f"candidate {bad}: stiffness k = {k[bad]:g} N/m must be > 0; give positive stiffnesses")
