@@ -32,7 +32,7 @@ def record_file(tmp_path_factory):
 def test_passive_run_prints_and_writes_the_metrics(record_file, tmp_path, capsys):
     out_json = tmp_path / "result.json"
     code, out, err = run(["simulate", "--suspension", "passive", "--direction", "x", "--param", "k=4119.7",
-                          "--param", "c=1108.8", "--excitation", str(record_file), "--duration", "6",
+                          "--param", "c=1108.8", "--excitation", str(record_file), "--start", "0", "--duration", "6",
                           "--json", str(out_json)], capsys)
     assert code == 0, err
     assert "weighted RMS acceleration (Wd)" in out and "RMS relative displacement" in out

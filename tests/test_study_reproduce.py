@@ -40,9 +40,12 @@ def full(tmp_path_factory):
 def test_json_has_exactly_the_documented_shape(full):
     doc, _ = full
     assert set(doc) == {"variant", "platform", "excitation", "weight", "integration_time_s", "cases",
-                        "total_values", "paper"}
+                        "total_values", "paper", "warnings"}
     assert doc["variant"] == "two-unit" and doc["platform"] == "two-unit"
-    assert set(doc["excitation"]) == {"name", "seed", "fs", "duration_s"}
+    assert set(doc["excitation"]) == {"name", "seed", "fs", "duration_s", "window_start_s", "window_duration_s",
+                                      "highpass_hz"}
+    assert (doc["excitation"]["window_start_s"], doc["excitation"]["window_duration_s"],
+            doc["excitation"]["highpass_hz"]) == (10, 20, 1)
     assert doc["excitation"]["seed"] == 1320 and doc["excitation"]["fs"] == 400 and doc["excitation"]["duration_s"] == 162
     assert doc["weight"] == 0.9 and doc["integration_time_s"] == 20
     assert [(c["suspension"], c["direction"]) for c in doc["cases"]] == [
@@ -166,8 +169,8 @@ def _short_csv(tmp_path, seconds):
     (["reproduce", "--seed", "-1"], "--seed"),
     (["reproduce", "--excitation", "/nonexistent/record.csv"], "record.csv"),
     (["reproduce", "--fs", "400"], "--fs"),
-    (["reproduce", "--variant", "plate-3dof", "--excitation", "SHORT"], None),
-    (["reproduce", "--excitation", "SHORT"], "too short"),
+    (["reproduce", "--variant", "plate-3dof", "--excitation", "SHORT", "--duration", "20"], None),
+    (["reproduce", "--excitation", "SHORT", "--duration", "20"], "too short"),
 ])
 def test_bad_input_exits_2_with_one_line(argv, message, tmp_path, capsys):
     argv = [str(_short_csv(tmp_path, 5.0)) if a == "SHORT" else a for a in argv]

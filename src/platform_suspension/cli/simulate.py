@@ -8,12 +8,13 @@ from pathlib import Path
 
 import click
 
-from ..errors import InputError
+from ..errors import InputError, SimulationError
+from .options import check_highpass, highpass_option, record_options, resolve_window, window_options
 
 #: Platform masses of the study per direction [kg] (SPEC 2).
 DEFAULT_MASS = {"x": 220.0, "y": 170.0}
 
-#: Simulated time when --duration is not given [s] (the study's integration time T).
+#: Simulated time on the embedded record when --duration is not given [s] (the study's T).
 DEFAULT_DURATION_S = 20.0
 
 # Required and optional --param names per suspension type.
@@ -83,58 +84,67 @@ def _build(kind: str, direction: str, params: dict[str, float], parameter_set: s
               help="Damper parameter set of the mr suspension (a name from suspensions/data or a .toml file).")
 @click.option("--excitation", type=click.Path(dir_okay=False, path_type=Path), default=None, metavar="FILE",
               help="Acceleration record to load; default the embedded excavator-cabin record.")
-@click.option("--duration", type=float, default=DEFAULT_DURATION_S, show_default=True, metavar="S",
-              help="Simulated time [s].")
-@click.option("--start", type=float, default=None, metavar="S",
-              help="Start of the simulated window in the record [s]; default the study's window start "
-                   "(10 s) for the embedded record, 0 for a file.")
-@click.option("--json", "json_path", type=click.Path(dir_okay=False, path_type=Path), default=None,
+@record_options
+@window_options(record_default=True)
+@highpass_option
+@click.option("--substeps", type=int, default=None, metavar="N",
+              help="Integration sub-steps per sample interval (default: enough for the model and design).")
+@click.option("--json", "json_path", type=click.Path(path_type=Path), default=None,
               metavar="FILE", help="Also write the results to FILE as JSON.")
-def simulate(kind, direction, params, mass, parameter_set, excitation, duration, start, json_path) -> None:
+def simulate(kind, direction, params, mass, parameter_set, excitation, fs, units, columns, start, duration, highpass,
+             substeps, json_path) -> None:
     """Simulate one suspension design on one axis and print the study's metrics.
 
-    Prints the frequency-weighted (Wd) RMS of the platform's absolute acceleration, the RMS
-    and peak of the relative displacement (about the static equilibrium) and the RMS and peak
-    of the damper force.
+    Prints the frequency-weighted (Wd) RMS of the platform's absolute acceleration beside the
+    floor's own over the same window after the same high-pass (a rigid mount), the share of
+    the floor's weighted vibration the high-pass removed, the RMS and peak of the relative
+    displacement (about the static equilibrium) and the RMS and peak of the damper force.
+    The window defaults to the study's (10-30 s) on the embedded record and to all of a
+    record file but 4 s at each end.
     """
     from rich.console import Console
     from rich.markup import escape
     from rich.table import Table
 
-    from .. import excitation as exc
-    from ..simulation import simulate as run
     from ..models import CommandRangeWarning
+    from ..simulation import simulate as run
+    from ..simulation.floor import floor_reference
+    from ..study.results import excitation_summary
+    from .options import load_record_from_options
 
+    if json_path is not None:
+        from .._io import check_output_path
+
+        check_output_path(json_path)
+    check_highpass(highpass)
+    if substeps is not None and substeps < 1:
+        raise InputError(f"--substeps must be a whole number >= 1, got {substeps}; e.g. --substeps 8")
     values = _parse_params(kind, params)
     if mass is None:
         mass = DEFAULT_MASS[direction]
-    if json_path is not None and not json_path.resolve().parent.is_dir():
-        raise InputError(f"output folder {str(json_path.parent)!r} does not exist; create it or choose another path")
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", CommandRangeWarning)
         suspension = _build(kind, direction, values, parameter_set)
     notes = [str(w.message) for w in caught]
-    if excitation is None:
-        record = exc.excavator_cabin()
-        label = getattr(record, "name", "embedded excavator-cabin record")
-        if start is None:
-            # The study's window: clear of the integration's edge error at the record's start.
-            from ..study import load_study
-
-            start = load_study().window_start_s
-    else:
-        if not excitation.is_file():
-            raise InputError(f"excitation file {str(excitation)!r} does not exist; check the path")
-        record = exc.load(excitation)
+    record, label = load_record_from_options(excitation, fs, units, columns)
+    if excitation is not None:
         label = excitation.name
-        if start is None:
-            start = 0.0
-    result = run(suspension, mass, record.axis(direction), duration, start=start)
+    start, duration = resolve_window(record, start, duration)
+    hz = record.highpass_hz if highpass is None else float(highpass)
+    base = record.axis(direction, hz)
+    try:
+        result = run(suspension, mass, base, duration, start=start, substeps=substeps)
+    except SimulationError as exc:
+        raise SimulationError(str(exc).replace("(substeps=", "(--substeps ")) from None
     metrics = result.metrics("Wd")
+    floor = floor_reference(record, direction, start, duration, hz, "Wd")
+    warning_list = [w for w in (floor.warning(f"direction {direction}"),) if w]
 
     if json_path is not None:
         from .._io import write_json_atomic
 
+        summary = excitation_summary(record, start, duration)
+        summary.update(name=label, highpass_hz=hz)
         write_json_atomic(json_path, {
             "suspension": type(suspension).__name__,
             "design": suspension.design(),
@@ -142,22 +152,29 @@ def simulate(kind, direction, params, mass, parameter_set, excitation, duration,
             "parameter_set": getattr(getattr(suspension, "parameter_set", None), "name", None),
             "direction": direction,
             "mass_kg": mass,
-            "excitation": label,
+            "excitation": summary,
             "start_s": start,
             "duration_s": duration,
             "substeps": result.substeps,
             "static_offset_m": result.static_offset,
             "metrics": metrics.to_dict(),
+            **floor.to_dict(),
+            "warnings": warning_list + notes,
         })
 
     console = Console(highlight=False, soft_wrap=True)
     console.print(f"[bold]{escape(suspension.label())}[/bold], direction {direction}, m = {mass:g} kg")
-    console.print(f"excitation: {escape(label)}, {start:g}-{start + duration:g} s at {result.fs:g} samples/s")
+    console.print(f"excitation: {escape(label)}, window {start:g}-{start + duration:g} s ({duration:g} s) at "
+                  f"{result.fs:g} samples/s, 0-{hz:g} Hz removed before integration; {result.substeps} sub-steps")
     table = Table(show_header=True, header_style="bold")
     table.add_column("metric")
     table.add_column("value", justify="right")
     table.add_column("unit")
     table.add_row("weighted RMS acceleration (Wd)", f"{metrics.weighted_rms_acceleration:.4f}", "m/s^2")
+    table.add_row("floor weighted RMS acceleration (rigid mount)", f"{floor.weighted_rms_acceleration_m_s2:.4f}",
+                  "m/s^2")
+    table.add_row("share of the floor's weighted vibration removed by the high-pass",
+                  f"{100 * floor.removed_band_share:.1f}", "%")
     table.add_row("RMS relative displacement", f"{1e3 * metrics.rms_relative_displacement:.3f}", "mm")
     table.add_row("peak relative displacement", f"{1e3 * metrics.peak_relative_displacement:.3f}", "mm")
     table.add_row("damper force RMS", f"{metrics.damper_force_rms:.2f}", "N")
@@ -168,6 +185,8 @@ def simulate(kind, direction, params, mass, parameter_set, excitation, duration,
             f"relative displacement is about the static equilibrium, {1e3 * result.static_offset:.3f} mm "
             f"from the springs' free length (accumulator preload of the damper)"
         )
+    for text in warning_list:
+        console.print(f"warning: {escape(text)}")
     for note in notes:
         console.print(f"note: {escape(note)}")
     if json_path is not None:

@@ -16,12 +16,17 @@ import io
 DISPLACEMENT_NOTE = ("Relative displacement is measured about the static equilibrium "
                      "(the MR damper's accumulator preload shifts it; the run starts there).")
 IMPROVEMENT_NOTE = "Improvement over passive = 100 (1 - a_w / a_w,passive), same direction."
+FLOOR_NOTE = ("floor a_w: the cabin floor's own weighted RMS acceleration over the same window after the same "
+              "high-pass (a rigid mount)")
+BOUND_NOTE = "* optimum on the bound of its search interval (see the warnings below the tables)."
+WORSE_NOTE = "! worse than passive in the same direction (see the warnings)."
 
 CSV_COLUMNS = ("variant", "suspension", "direction", "model", "k_N_per_m", "c_N_s_per_m", "c_sky_N_s_per_m",
                "command", "command_unit", "rms_relative_displacement_m", "weighted_rms_acceleration_m_s2",
                "improvement_percent", "objective", "evaluations", "parameter_set", "force_scale",
                "paper_k", "paper_c_or_command", "paper_rms_relative_displacement_m",
-               "paper_weighted_rms_acceleration_m_s2", "paper_improvement_percent")
+               "paper_weighted_rms_acceleration_m_s2", "paper_improvement_percent",
+               "floor_weighted_rms_acceleration_m_s2", "removed_band_share")
 
 
 def print_report(result, console=None) -> None:
@@ -46,9 +51,10 @@ def print_report(result, console=None) -> None:
     study = result.study
     paper = result.paper
     exc = result.excitation
-    seed = f", seed {exc['seed']}" if exc.get("seed") is not None and f"seed {exc['seed']}" not in exc["name"] else ""
-    caption = (f"Excitation: {exc['name']}{seed}, {exc['duration_s']:g} s at {exc['fs']:g} samples/s. "
-               f"{DISPLACEMENT_NOTE} {IMPROVEMENT_NOTE} * optimum on the bound of its search interval.")
+    caption = (f"{window_caption(exc)} {DISPLACEMENT_NOTE} {IMPROVEMENT_NOTE} {FLOOR_NOTE}"
+               f"{removed_band_caption(result)}. {BOUND_NOTE}")
+    if any(_worse(c) for c in result.cases):
+        caption += f" {WORSE_NOTE}"
     if paper is not None:
         caption += f" In parentheses: the paper's value and our deviation from it; {paper.citation}."
     for note in result.notes:
@@ -59,6 +65,7 @@ def print_report(result, console=None) -> None:
     table.add_column("suspension")
     table.add_column("dir.")
     sub = "\n[dim](paper)[/dim]" if paper is not None else ""
+    table.add_column(escape("floor a_w [m/s^2]"), justify="right")
     for header in ("rms rel. disp. [m]", "a_w [m/s^2]", "improv. [%]", "k [N/m]", "c, c_sky [N s/m] | I"):
         table.add_column(escape(header) + sub, justify="right")
     for case in result.cases:
@@ -87,8 +94,12 @@ def print_report(result, console=None) -> None:
             improvement = "-"
         else:
             improvement = cell(case.improvement_percent, "{:.1f}", "improvement_percent")
+            if _worse(case):
+                improvement = improvement.replace("\n", " [red]![/red]\n", 1) if "\n" in improvement \
+                    else improvement + " [red]![/red]"
+        floor = case.floor_weighted_rms_acceleration_m_s2
         table.add_row(
-            case.suspension, case.direction,
+            case.suspension, case.direction, "-" if floor is None else f"{floor:.4f}",
             cell(case.rms_relative_displacement_m, "{:.5f}", "rms_relative_displacement_m"),
             cell(case.weighted_rms_acceleration_m_s2, "{:.4f}", "weighted_rms_acceleration_m_s2"),
             improvement,
@@ -118,6 +129,36 @@ def print_report(result, console=None) -> None:
         console.print("[bold]Where the reproduction cannot match the paper[/bold]")
         for finding in paper.findings:
             console.print(escape(f"- {finding}"))
+    for warning in result.warnings:
+        console.print(escape(f"warning: {warning}"), soft_wrap=True)
+
+
+def window_caption(excitation) -> str:
+    """``Excitation: NAME, 162 s at 400 samples/s; window 10-30 s (20 s), 0-1 Hz removed.``"""
+    exc = excitation
+    seed = f", seed {exc['seed']}" if exc.get("seed") is not None and f"seed {exc['seed']}" not in exc["name"] else ""
+    text = f"Excitation: {exc['name']}{seed}, {exc['duration_s']:g} s at {exc['fs']:g} samples/s"
+    if "window_start_s" in exc:
+        start, length = exc["window_start_s"], exc["window_duration_s"]
+        text += (f"; window {start:g}-{start + length:g} s ({length:g} s), 0-{exc['highpass_hz']:g} Hz removed "
+                 f"before integration")
+    return text + "."
+
+
+def removed_band_caption(result) -> str:
+    """``; the high-pass removed x 3.6 %, y 5.3 % of the floor's weighted vibration``."""
+    shares = {}
+    for c in result.cases:
+        if c.removed_band_share is not None:
+            shares.setdefault(c.direction, c.removed_band_share)
+    if not shares:
+        return ""
+    return ("; the high-pass removed " + ", ".join(f"{d} {100 * v:.1f} %" for d, v in shares.items())
+            + " of the floor's weighted vibration (energy share)")
+
+
+def _worse(case) -> bool:
+    return case.model != "passive" and case.improvement_percent is not None and case.improvement_percent < 0
 
 
 def platform_tables(result) -> tuple:
@@ -194,5 +235,8 @@ def table_csv(result) -> str:
             "paper_rms_relative_displacement_m": values.get("rms_relative_displacement_m", ""),
             "paper_weighted_rms_acceleration_m_s2": values.get("weighted_rms_acceleration_m_s2", ""),
             "paper_improvement_percent": values.get("improvement_percent", ""),
+            "floor_weighted_rms_acceleration_m_s2": ("" if case.floor_weighted_rms_acceleration_m_s2 is None
+                                                     else repr(case.floor_weighted_rms_acceleration_m_s2)),
+            "removed_band_share": "" if case.removed_band_share is None else repr(case.removed_band_share),
         })
     return buffer.getvalue()

@@ -5,7 +5,8 @@ Format (see :data:`~platform_suspension.study.template.STUDY_TEMPLATE` for a com
     [study]        name, platform ("two-unit" | "plate-3dof"), weight (w of Eq. 27),
                    integration_time_s (T of Eq. 28-29), window_start_s, and optionally title,
                    citation, weighting ("Wd"), total_value_factors ("comfort"), compare_with
-    [excitation]   record ("default" or a path relative to the study file), fs, units
+    [excitation]   record ("default" or a path relative to the study file), fs, units, columns,
+                   highpass_hz (cut-off of the band removed before integration, default 1 Hz)
     [platform]     options of the platform (the plate: geometry)
     [directions.x] mass_kg, springs (default 4), part, record_axis      (and [directions.y])
     [suspensions.NAME.DIRECTION]
@@ -41,7 +42,9 @@ PAPER_STUDIES = {"two-unit": "two_unit.toml", "plate-3dof": "plate_3dof.toml"}
 _SECTIONS = ("study", "excitation", "platform", "directions", "suspensions", "optimiser", "paper")
 _STUDY_KEYS = ("name", "title", "citation", "platform", "weight", "integration_time_s", "window_start_s",
                "weighting", "total_value_factors", "compare_with")
-_EXCITATION_KEYS = ("record", "fs", "units")
+_EXCITATION_KEYS = ("record", "fs", "units", "columns", "highpass_hz")
+#: The study's high-pass cut-off when the file names none [Hz] (SPEC 4: 0-1 Hz removed).
+DEFAULT_HIGHPASS_HZ = 1.0
 _DIRECTION_KEYS = ("mass_kg", "springs", "part", "record_axis")
 _OPTIMISER_KEYS = ("population_size", "max_generations", "tol", "polish")
 
@@ -59,11 +62,17 @@ class ExcitationSource:
         Sampling rate of a file that does not state it [1/s].
     units : str or None
         Unit of acceleration columns without a unit tag.
+    columns : str or None
+        Column names of a file without a header row (e.g. ``"t,x,y,z"``).
+    highpass_hz : float
+        Cut-off of the band removed before integration [Hz] (default 1 Hz, the study's).
     """
 
     record: str = "default"
     fs: float | None = None
     units: str | None = None
+    columns: str | None = None
+    highpass_hz: float = DEFAULT_HIGHPASS_HZ
 
     @property
     def is_default(self) -> bool:
@@ -106,6 +115,9 @@ class StudyDefinition:
         Path of a study to compare with (the plate study: the two-unit one).
     path : str
         The file it was read from.
+    overrides : tuple of str
+        Settings changed from the file's (window, high-pass, intervals, record options): a
+        packaged paper study so changed no longer prints the paper's values.
     """
 
     name: str
@@ -126,6 +138,81 @@ class StudyDefinition:
     paper: Mapping = field(default_factory=dict, repr=False)
     compare_with: str | None = None
     path: str = field(default="", compare=False)
+    overrides: tuple[str, ...] = ()
+
+    @property
+    def highpass_hz(self) -> float:
+        """Cut-off of the band removed from the record before integration [Hz]."""
+        return self.excitation.highpass_hz
+
+    def with_overrides(self, *, window_start_s=None, integration_time_s=None, highpass_hz=None,
+                       intervals=None, record_options=None) -> "StudyDefinition":
+        """A copy with some settings replaced (command-line options); unchanged values are not overrides.
+
+        Parameters
+        ----------
+        window_start_s, integration_time_s : float, optional
+            Window of Eq. 28-29 [s].
+        highpass_hz : float, optional
+            Cut-off of the removed band [Hz].
+        intervals : mapping, optional
+            ``{(suspension, variable): (lower, upper)}``, applied in every direction of that
+            suspension.
+        record_options : mapping, optional
+            ``{"fs": ..., "units": ..., "columns": ...}`` for the study's record file.
+
+        Raises
+        ------
+        InputError
+            An interval names a suspension or variable the study does not have, or lower >= upper.
+        """
+        changes, names = {}, list(self.overrides)
+        if window_start_s is not None and float(window_start_s) != self.window_start_s:
+            changes["window_start_s"] = float(window_start_s)
+            names.append("window_start_s")
+        if integration_time_s is not None and float(integration_time_s) != self.integration_time_s:
+            changes["integration_time_s"] = float(integration_time_s)
+            names.append("integration_time_s")
+        excitation = self.excitation
+        if highpass_hz is not None and float(highpass_hz) != excitation.highpass_hz:
+            excitation = replace(excitation, highpass_hz=float(highpass_hz))
+            names.append("highpass_hz")
+        given = {k: v for k, v in (record_options or {}).items() if v is not None}
+        if given:
+            if excitation.is_default:
+                raise InputError(f"{', '.join('--' + k for k in given)} apply to a record file; the study "
+                                 f"{self.name!r} uses the embedded record, so drop them")
+            excitation = replace(excitation, **given)
+            names.extend(given)
+        if excitation is not self.excitation:
+            changes["excitation"] = excitation
+        if intervals:
+            cases = list(self.cases)
+            for (suspension, variable), (lo, hi) in intervals.items():
+                hits = [i for i, c in enumerate(cases) if c.suspension == suspension]
+                if not hits:
+                    raise InputError(f"--interval {suspension}.{variable}: the study has no suspension "
+                                     f"{suspension!r}; it has {', '.join(self.suspension_names)}")
+                for i in hits:
+                    c = cases[i]
+                    if variable not in [v.name for v in c.variables]:
+                        raise InputError(f"--interval {suspension}.{variable}: {c.label} ({c.model}) has no design "
+                                         f"variable {variable!r}; it has {', '.join(v.name for v in c.variables)}")
+                    try:
+                        new = DesignVariable(variable, lo, hi)
+                    except InputError as exc:
+                        raise InputError(f"--interval {suspension}.{variable}: {exc}") from None
+                    if new.lower < 0 or (variable == "k" and new.lower <= 0):
+                        raise InputError(f"--interval {suspension}.{variable}={lo:g}:{hi:g}: the lower bound must be "
+                                         f"{'> 0' if variable == 'k' else '>= 0'}; give a physical interval")
+                    cases[i] = replace(c, variables=tuple(
+                        replace(v, lower=new.lower, upper=new.upper) if v.name == variable else v
+                        for v in c.variables))
+                names.append(f"{suspension}.{variable}")
+            changes["cases"] = tuple(cases)
+        if not changes:
+            return self
+        return replace(self, overrides=tuple(dict.fromkeys(names)), **changes)
 
     @property
     def variant(self) -> str:
@@ -308,18 +395,25 @@ def _excitation(table: Mapping, path: Path, where: str, number) -> ExcitationSou
     fs = table.get("fs")
     fs = None if fs is None else number(fs, "[excitation].fs")
     units = table.get("units")
+    columns = table.get("columns")
+    highpass = table.get("highpass_hz", DEFAULT_HIGHPASS_HZ)
+    highpass = number(highpass, "[excitation].highpass_hz", positive=False)
+    if highpass >= 20.0:
+        raise InputError(f"{where}: [excitation].highpass_hz = {highpass:g} Hz removes the band the platform "
+                         "isolates; give a cut-off below 20 Hz (the study: 1)")
     if record == "default":
-        if fs is not None or units is not None:
-            raise InputError(f"{where}: [excitation].fs / units apply to a record file only; "
+        if fs is not None or units is not None or columns is not None:
+            raise InputError(f"{where}: [excitation].fs / units / columns apply to a record file only; "
                              "drop them or give record = \"path/to/record.csv\"")
-        return ExcitationSource()
+        return ExcitationSource(highpass_hz=highpass)
     p = Path(record)
     if not p.is_absolute():
         p = path.parent / p
     if not p.is_file():
         raise InputError(f"{where}: [excitation].record {record!r} not found (looked for {str(p)!r}); "
                          "give a path relative to the study file, or \"default\"")
-    return ExcitationSource(str(p), fs, None if units is None else str(units))
+    return ExcitationSource(str(p), fs, None if units is None else str(units),
+                            None if columns is None else str(columns), highpass)
 
 
 def _directions(table: Mapping, platform, where: str, number) -> dict[str, Direction]:

@@ -21,7 +21,9 @@ from ..optimization import WeightedSum, minimize
 from .comparison import compare_platforms
 from .definition import StudyDefinition, load_study
 from .paper import paper_view
+from ..simulation.floor import floor_reference
 from .results import CaseResult, StudyResult, TotalValue, excitation_summary
+from .warnings import study_warnings
 
 
 def default_record():
@@ -34,10 +36,22 @@ def default_record():
 def load_excitation(study: StudyDefinition):
     """The record a study names in ``[excitation]`` (the embedded default or a file)."""
     if study.excitation.is_default:
-        return default_record()
+        return with_highpass(default_record(), study.highpass_hz)
     from ..excitation import load
 
-    return load(study.excitation.record, fs=study.excitation.fs, units=study.excitation.units)
+    source = study.excitation
+    return with_highpass(load(source.record, fs=source.fs, units=source.units, columns=source.columns),
+                         study.highpass_hz)
+
+
+def with_highpass(record, highpass_hz: float):
+    """`record` integrated with the 0-`highpass_hz` band removed (the same object when it already is)."""
+    if float(highpass_hz) == record.highpass_hz:
+        return record
+    from ..excitation import Record
+
+    return Record(record.fs, record.accelerations, name=record.name, metadata=record.metadata,
+                  highpass_hz=float(highpass_hz))
 
 
 def optimise(study: StudyDefinition, unit, record, *, seed: int = 0, progress=None):
@@ -98,7 +112,7 @@ def run_study(study, record=None, *, seed: int = 0, progress=None, compare=None)
     if not isinstance(study, StudyDefinition):
         study = load_study(study)
     on_default = record is None and study.excitation.is_default
-    record = load_excitation(study) if record is None else record
+    record = load_excitation(study) if record is None else with_highpass(record, study.highpass_hz)
     platform = study.platform
     missing = [a for a in dict.fromkeys(platform.record_axes(study)) if a not in record.axes]
     if missing:
@@ -109,6 +123,9 @@ def run_study(study, record=None, *, seed: int = 0, progress=None, compare=None)
             for unit in platform.units(study)]
 
     outcomes = {(o.case.suspension, o.case.direction): o for run in runs for o in run.cases}
+    floors = {d: floor_reference(record, study.directions[d].record_axis, study.window_start_s,
+                                 study.integration_time_s, study.highpass_hz, study.weighting)
+              for d in dict.fromkeys(c.direction for c in study.cases)}
     cases = []
     for c in study.cases:
         o = outcomes[(c.suspension, c.direction)]
@@ -126,6 +143,7 @@ def run_study(study, record=None, *, seed: int = 0, progress=None, compare=None)
             weighted_rms_acceleration_m_s2=o.weighted_rms_acceleration_m_s2, improvement_percent=improvement,
             optimization=o.optimization, parameter_set=o.parameter_set, force_scale=o.force_scale,
             history=o.history, extra=o.extra, objective_keys=platform.objective_keys,
+            floor=floors[c.direction],
         ))
 
     totals = []
@@ -138,25 +156,29 @@ def run_study(study, record=None, *, seed: int = 0, progress=None, compare=None)
 
     describe = getattr(platform, "describe", None)
     result = StudyResult(
-        variant=study.name, platform=study.platform_name, excitation=MappingProxyType(excitation_summary(record)),
+        variant=study.name, platform=study.platform_name,
+        excitation=MappingProxyType(excitation_summary(record, study.window_start_s, study.integration_time_s)),
         weight=study.weight, integration_time_s=study.integration_time_s, cases=tuple(cases),
         total_values=tuple(totals), seed=int(seed), study=study, record=record,
         summaries=MappingProxyType({r.suspension: r.summary for r in runs if r.summary}),
         rotations=MappingProxyType({r.suspension: r.rotation for r in runs if r.rotation is not None}),
         platform_description=None if describe is None else describe(),
         notes=() if platform.objective_note is None else (platform.objective_note,),
+        warnings=tuple(study_warnings(study, cases, floors)),
     )
     other = None
     if isinstance(compare, StudyResult):
         other = compare
     elif compare is None and study.compare_with is not None:
-        other = run_study(study.compare_with, None if on_default else record, seed=seed, progress=progress,
-                          compare=False)
+        target = load_study(study.compare_with).with_overrides(
+            window_start_s=study.window_start_s, integration_time_s=study.integration_time_s,
+            highpass_hz=study.highpass_hz)  # the same window and high-pass, so the two compare
+        other = run_study(target, None if on_default else record, seed=seed, progress=progress, compare=False)
     if other is not None:
         import dataclasses
 
         result = dataclasses.replace(result, comparison=compare_platforms(other, result))
-    if on_default and study.packaged and study.paper:
+    if on_default and study.packaged and study.paper and not study.overrides:
         import dataclasses
 
         result = dataclasses.replace(result, paper=paper_view(study, result))

@@ -53,6 +53,9 @@ class CaseResult:
         Platform-specific JSON-ready values (the plate: ``rotation_rms_rad``, ``optimised_with``).
     objective_keys : Mapping[str, str]
         Report names of the optimisation's objectives (e.g. ``f_acc`` -> ``total_value_m_s2``).
+    floor : FloorReference or None
+        The floor's own weighted RMS acceleration in this direction over the same window after
+        the same high-pass (the rigid-mount reference), and the share the high-pass removed.
     """
 
     suspension: str
@@ -69,6 +72,17 @@ class CaseResult:
     history: object = field(default=None, repr=False, compare=False)
     extra: Mapping = field(default_factory=lambda: MappingProxyType({}), repr=False)
     objective_keys: Mapping = field(default_factory=lambda: MappingProxyType({}), repr=False)
+    floor: object = field(default=None, repr=False)
+
+    @property
+    def floor_weighted_rms_acceleration_m_s2(self) -> float | None:
+        """a_w of the high-passed floor acceleration over the window [m/s^2] (rigid mount)."""
+        return None if self.floor is None else float(self.floor.weighted_rms_acceleration_m_s2)
+
+    @property
+    def removed_band_share(self) -> float | None:
+        """Energy share of the floor's weighted vibration removed by the high-pass [-]."""
+        return None if self.floor is None else float(self.floor.removed_band_share)
 
     @property
     def rotation_rms_rad(self) -> float:
@@ -90,6 +104,8 @@ class CaseResult:
             "weighted_rms_acceleration_m_s2": float(self.weighted_rms_acceleration_m_s2),
             "improvement_percent": None if self.improvement_percent is None else float(self.improvement_percent),
             "relative_displacement_reference": "static equilibrium",
+            "floor_weighted_rms_acceleration_m_s2": self.floor_weighted_rms_acceleration_m_s2,
+            "removed_band_share": self.removed_band_share,
             "model": self.model,
             "units": dict(self.units),
             "objective": float(opt.fun),
@@ -201,6 +217,9 @@ class StudyResult:
         The paper's values; None for a user's study or another record.
     notes : tuple of str
         Statements printed with the tables (e.g. how a joint objective is defined).
+    warnings : tuple of str
+        One line each: optima on a search bound, semi-active or MR cases worse than passive,
+        a large share of the floor's vibration removed by the high-pass; with what to do.
     """
 
     variant: str
@@ -219,6 +238,12 @@ class StudyResult:
     comparison: object = None
     paper: PaperView | None = field(default=None, repr=False)
     notes: tuple[str, ...] = ()
+    warnings: tuple[str, ...] = ()
+
+    @property
+    def window(self) -> tuple[float, float]:
+        """(start, duration) of the evaluation window [s]."""
+        return float(self.excitation["window_start_s"]), float(self.excitation["window_duration_s"])
 
     def case(self, suspension: str, direction: str) -> CaseResult:
         """The result of one case."""
@@ -260,6 +285,7 @@ class StudyResult:
             out["comparison"] = None if self.comparison is None else self.comparison.to_dict()
         if self.paper is not None:
             out["paper"] = self.paper.to_dict()
+        out["warnings"] = list(self.warnings)
         return out
 
 
@@ -268,14 +294,18 @@ def plain_number(value: float):
     return int(value) if float(value).is_integer() else float(value)
 
 
-def excitation_summary(record) -> dict:
-    """``name``, ``seed``, ``fs`` and ``duration_s`` of a record, for the JSON."""
+def excitation_summary(record, window_start_s: float = 0.0, window_duration_s: float | None = None) -> dict:
+    """``name``, ``seed``, ``fs``, ``duration_s``, the window [s] and ``highpass_hz`` of a record, for the JSON."""
     seed = record.metadata.get("seed") if hasattr(record, "metadata") else None
+    duration = record.duration_s - window_start_s if window_duration_s is None else window_duration_s
     return {
         "name": str(record.name),
         "seed": None if seed is None else int(seed),
         "fs": plain_number(record.fs),
         "duration_s": plain_number(record.duration_s),
+        "window_start_s": plain_number(window_start_s),
+        "window_duration_s": plain_number(duration),
+        "highpass_hz": plain_number(record.highpass_hz),
     }
 
 
