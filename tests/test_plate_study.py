@@ -132,7 +132,8 @@ def test_outputs_of_a_result_without_comparison_are_written_without_simulating(s
     assert "comparison_plate_3dof.csv" not in names and "reproduction_plate_3dof.json" in names
     figures = sorted(p.name for p in (tmp_path / "figures_plate_3dof").iterdir())
     assert figures == ["convergence.png", "excitation.png", "plate_layout.png", "rotation.png",
-                       "skyhook_force_surface.png", "time_histories_x.png", "time_histories_y.png"]
+                       "skyhook_force_surface.png", "time_histories_x.png", "time_histories_y.png",
+                       "transmissibility_x.png", "transmissibility_y.png"]
 
 
 def test_run_is_deterministic(small_plate):

@@ -211,3 +211,20 @@ def test_paper_values_only_for_the_packaged_study_as_packaged():
         assert changed.overrides
         assert run_study(changed).paper is None
     assert quick.with_overrides(highpass_hz=1.0, window_start_s=10.0, integration_time_s=20.0) is quick
+
+
+# ----------------------------------------------------------------------------------------------- pictures
+def test_estimated_transmissibility_matches_the_passive_analytic_one():
+    from platform_suspension.models import Passive
+    from platform_suspension.platforms.spectral import passive_unit_response
+    from platform_suspension.report.figures_suspension import estimated_transmissibility
+    from platform_suspension.simulation import simulate
+
+    rng = np.random.default_rng(7)
+    rec = from_arrays(400.0, x=rng.normal(size=400 * 120), name="white")
+    run = simulate(Passive(4000.0, 800.0), 220.0, rec.axis("x"), 100.0, start=10.0)
+    f, h, coh = estimated_transmissibility(run.base_displacement, run.displacement, 400.0)
+    band = (f > 3.0) & (f < 20.0)  # 0.25 Hz resolution: the resonance peak itself is smeared
+    t, _ = passive_unit_response(f[band], 4000.0, 800.0, 220.0)
+    np.testing.assert_allclose(h[band], np.abs(t), rtol=0.05)
+    assert np.all(coh[band] > 0.95)

@@ -80,7 +80,7 @@ def test_a_users_study_runs_end_to_end_and_borrows_no_paper_values(tmp_path, cap
         100 * (1 - mr["weighted_rms_acceleration_m_s2"] / passive["weighted_rms_acceleration_m_s2"]))
     assert (out_dir / "table1_loader_seat.csv").is_file()
     assert sorted(p.name for p in (out_dir / "figures_loader_seat").iterdir()) == [
-        "convergence.png", "excitation.png", "time_histories_x.png"]
+        "convergence.png", "excitation.png", "time_histories_x.png", "transmissibility_x.png"]
 
 
 def test_springs_and_mass_reach_the_simulation(tmp_path):

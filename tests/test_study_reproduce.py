@@ -149,7 +149,8 @@ def test_out_writes_json_csv_and_labelled_figures(small_study, tmp_path, capsys)
     assert float(rows[4]["improvement_percent"]) == doc["cases"][4]["improvement_percent"]
     figures = sorted(p.name for p in (out / "figures_two_unit").iterdir())
     assert figures == ["convergence.png", "excitation.png", "skyhook_force_surface.png",
-                       "time_histories_x.png", "time_histories_y.png"]
+                       "time_histories_x.png", "time_histories_y.png", "transmissibility_x.png",
+                       "transmissibility_y.png"]
     for name in figures:
         assert (out / "figures_two_unit" / name).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert not [p for p in out.rglob("*.tmp")]  # atomic writes leave no temporary files

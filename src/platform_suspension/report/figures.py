@@ -244,7 +244,8 @@ def study_figures(result, out_dir, *, window_s: float = 10.0) -> list[Path]:
     Returns
     -------
     list of pathlib.Path
-        Files written: excitation, time histories per direction, the skyhook force surface
+        Files written: excitation, time histories and transmissibility per direction
+        (:mod:`.figures_suspension`), the skyhook force surface
         (when the study has a skyhook case), convergence; for the plate also its yaw and layout.
     """
     out = Path(os.fspath(out_dir))
@@ -256,13 +257,16 @@ def study_figures(result, out_dir, *, window_s: float = 10.0) -> list[Path]:
     fig = plot_excitation(record, axes, window=(start, study.integration_time_s))
     written.append(save_figure(fig, out / "excitation.png"))
 
+    from .figures_suspension import plot_optimum_histories, plot_transmissibility
+
     for name in study.directions:
         runs = {c.suspension: c.history for c in result.cases if c.direction == name and c.history is not None}
         if not runs:
             continue
         label = f"{name} (plate, seat point)" if plate else name
-        fig = plot_time_histories(runs, label, window=(start, start + window_s))
+        fig = plot_optimum_histories(result, name, window_s, label=label)
         written.append(save_figure(fig, out / f"time_histories_{name}.png"))
+        written.append(save_figure(plot_transmissibility(result, name), out / f"transmissibility_{name}.png"))
     if plate:
         written.append(save_figure(plot_rotation(result.cases, result.rotations, (start, start + window_s)),
                                    out / "rotation.png"))

@@ -1,0 +1,184 @@
+"""Figures of the optimised suspensions: transmissibility and time histories with the floor.
+
+Drawn from a finished :class:`~platform_suspension.study.StudyResult` only (its record and the
+optimum designs' histories over the window); nothing is simulated here.
+
+* :func:`plot_transmissibility`: |x/u| of every optimised design of one direction against
+  frequency: analytic for a passive unit of the two-unit platform (Eq. 1-2,
+  :func:`~platform_suspension.platforms.spectral.passive_unit_response`), estimated for the
+  others from the stored optimum histories (Welch H1 estimate, cross-spectrum of floor and
+  platform displacement over the floor's auto-spectrum).
+* :func:`plot_optimum_histories`: platform and floor displacement, relative displacement,
+  platform and floor acceleration, and their Wd-weighted accelerations (whose RMS the table
+  reports), over a stated part of the evaluation window.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from matplotlib.figure import Figure
+
+#: Line colours per suspension (as in :mod:`.figures`).
+COLOURS = {"passive": "tab:blue", "skyhook": "tab:green", "mr": "tab:red", "floor": "0.45"}
+#: Coherence below which an estimated transmissibility is not drawn.
+MIN_COHERENCE = 0.5
+
+
+def estimated_transmissibility(base_displacement, displacement, fs: float, segment_s: float = 4.0):
+    """Welch H1 estimate of the transmissibility |x/u| from two histories.
+
+    Parameters
+    ----------
+    base_displacement, displacement : array_like
+        Floor displacement u and platform displacement x over the window [m].
+    fs : float
+        Sampling rate [1/s].
+    segment_s : float, default 4
+        Welch segment length [s] (shortened to the history; Hann window, half overlap).
+
+    Returns
+    -------
+    frequency : numpy.ndarray
+        [Hz].
+    magnitude : numpy.ndarray
+        ``|P_ux / P_uu|`` [-].
+    coherence : numpy.ndarray
+        Magnitude-squared coherence of u and x [-] (near 1 where the estimate is sound).
+    """
+    from scipy.signal import coherence, csd, welch
+
+    u = np.asarray(base_displacement, dtype=float)
+    x = np.asarray(displacement, dtype=float)
+    nperseg = int(min(u.size, max(16, round(segment_s * fs))))
+    f, p_uu = welch(u, fs=fs, nperseg=nperseg)
+    _, p_ux = csd(u, x, fs=fs, nperseg=nperseg)
+    _, coh = coherence(u, x, fs=fs, nperseg=nperseg)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        h = np.where(p_uu > 0, np.abs(p_ux) / p_uu, np.nan)
+    return f, h, coh
+
+
+def case_transmissibility(result, case, frequency=None):
+    """(frequency [Hz], |x/u| [-], how) of one optimised case of a finished study.
+
+    A passive case of the two-unit platform is analytic (Eq. 1-2) on `frequency` (default
+    0.2-50 Hz); any other case is the H1 estimate from its stored history, blank below the
+    removed band and where the coherence is below :data:`MIN_COHERENCE`.
+    """
+    study = result.study
+    if case.model == "passive" and result.platform == "two-unit":
+        from ..platforms.spectral import passive_unit_response
+
+        f = np.geomspace(0.2, 50.0, 600) if frequency is None else np.asarray(frequency, dtype=float)
+        k = case.parameters["k"] * study.platform.k_factor(study, case.direction)
+        t, _ = passive_unit_response(f, k, case.parameters["c"], study.directions[case.direction].mass_kg)
+        return f, np.abs(t), "analytic"
+    h = case.history
+    f, mag, coh = estimated_transmissibility(h.base_displacement, h.displacement, result.record.fs)
+    # Shown only where the floor has content (above the removed band) and the estimate is sound.
+    mag = np.where((f > result.record.highpass_hz) & (coh >= MIN_COHERENCE), mag, np.nan)
+    return f, mag, "Welch H1 estimate"
+
+
+def _window_text(result) -> str:
+    start, length = result.window
+    return f"window {start:g}-{start + length:g} s, 0-{result.record.highpass_hz:g} Hz removed"
+
+
+def plot_transmissibility(result, direction: str) -> Figure:
+    """|x/u| of every optimised design of one direction against frequency.
+
+    Parameters
+    ----------
+    result : StudyResult
+    direction : str
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    fig = Figure(figsize=(8.0, 5.0), layout="constrained")
+    ax = fig.subplots()
+    for case in result.cases:
+        if case.direction != direction or case.history is None:
+            continue
+        f, mag, how = case_transmissibility(result, case)
+        keep = (f >= 0.2) & (f <= 50.0)
+        ax.loglog(f[keep], mag[keep], lw=1.1, color=COLOURS.get(case.suspension),
+                  label=f"{case.suspension} ({how})")
+    ax.axhline(1.0, color=COLOURS["floor"], lw=0.8, ls=":", label="rigid mount (|x/u| = 1)")
+    ax.axvspan(0.2, max(0.2, result.record.highpass_hz), color="0.85", alpha=0.6,
+               label="band removed before integration")
+    ax.set_xlabel("frequency [Hz]")
+    ax.set_ylabel(f"transmissibility |x/u| in {direction} [-]")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8, loc="lower left")
+    ax.set_title(f"Optimised suspensions, direction {direction}: transmissibility ({_window_text(result)})",
+                 fontsize=10)
+    return fig
+
+
+def plot_optimum_histories(result, direction: str, shown_s: float = 10.0, label: str | None = None) -> Figure:
+    """Displacements, relative displacement, accelerations and Wd-weighted accelerations of one direction.
+
+    Parameters
+    ----------
+    result : StudyResult
+    direction : str
+    shown_s : float, default 10
+        Length shown [s], from the start of the evaluation window.
+    label : str, optional
+        Direction label for the axes (the plate: "x (plate, seat point)").
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Four panels; the weighted panels' legends give the RMS over the whole window (the
+        table's a_w for the platform, the rigid-mount reference for the floor).
+    """
+    from ..iso2631 import weight
+
+    study, record = result.study, result.record
+    cases = [c for c in result.cases if c.direction == direction and c.history is not None]
+    fs = record.fs
+    label = direction if label is None else label
+    start, length = result.window
+    end = start + min(shown_s, length)
+    fig = Figure(figsize=(9.0, 10.0), layout="constrained")
+    disp, rel, acc, wacc = fig.subplots(4, 1, sharex=True)
+    axis_name = study.directions[direction].record_axis
+    floor = record.axis(axis_name)
+    weighting = study.weighting
+    for i, case in enumerate(cases):
+        h = case.history
+        t = np.asarray(h.time)
+        keep = (t >= start - 0.5 / fs) & (t <= end + 0.5 / fs)
+        idx = np.clip(np.round(t * fs).astype(int), 0, floor.acceleration.size - 1)
+        colour = COLOURS.get(case.suspension)
+        if i == 0:
+            a_floor = np.asarray(floor.acceleration)[idx]
+            w_floor = weight(a_floor, fs, weighting)
+            disp.plot(t[keep], 1e3 * np.asarray(h.base_displacement)[keep], lw=0.9, ls=":", color=COLOURS["floor"],
+                      label="cabin floor")
+            acc.plot(t[keep], a_floor[keep], lw=0.6, color=COLOURS["floor"], label="cabin floor")
+            wacc.plot(t[keep], w_floor[keep], lw=0.6, color=COLOURS["floor"],
+                      label=f"cabin floor, a_w {np.sqrt(np.mean(w_floor ** 2)):.3f} m/s$^2$")
+        a = np.asarray(h.acceleration)
+        w = weight(a, fs, weighting)
+        disp.plot(t[keep], 1e3 * np.asarray(h.displacement)[keep], lw=0.9, color=colour, label=case.suspension)
+        rel.plot(t[keep], 1e3 * (np.asarray(h.displacement) - np.asarray(h.base_displacement))[keep], lw=0.9,
+                 color=colour, label=f"{case.suspension}, rms {1e3 * case.rms_relative_displacement_m:.2f} mm")
+        acc.plot(t[keep], a[keep], lw=0.7, color=colour, label=case.suspension)
+        wacc.plot(t[keep], w[keep], lw=0.7, color=colour,
+                  label=f"{case.suspension}, a_w {case.weighted_rms_acceleration_m_s2:.3f} m/s$^2$")
+    disp.set_ylabel(f"displacement {label} [mm]")
+    rel.set_ylabel(f"relative displacement {label} [mm]")
+    acc.set_ylabel(f"acceleration {label} [m/s$^2$]")
+    wacc.set_ylabel(f"{weighting}-weighted acceleration [m/s$^2$]")
+    wacc.set_xlabel("time [s]")
+    for ax in (disp, rel, acc, wacc):
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="upper right", fontsize=7, ncol=4)
+    fig.suptitle(f"Optimised suspensions, direction {label}: {start:g}-{end:g} s shown of the {_window_text(result)} "
+                 f"(displacement about the static equilibrium; a_w over the whole window)", fontsize=9)
+    return fig
