@@ -71,14 +71,14 @@ def run_and_report(studies, *, record=None, out_dir=None, json_file=None, seed: 
 
     check_options(seed, json_file, out_dir)
     check_highpass(highpass)
-    prepared = [prepare(s, record, start=start, duration=duration, highpass=highpass, intervals=intervals,
-                        record_options=record_options) for s in studies]
     progress = progress_bars(quiet)
     results = []
     by_path = {}
     started = time.perf_counter()
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
+        prepared = [prepare(s, record, start=start, duration=duration, highpass=highpass, intervals=intervals,
+                            record_options=record_options) for s in studies]
         for definition, rec in prepared:
             compare = None
             if definition.compare_with is not None and definition.compare_with in by_path:
@@ -86,12 +86,12 @@ def run_and_report(studies, *, record=None, out_dir=None, json_file=None, seed: 
             result = _run(definition, rec, seed, progress, compare)
             by_path[definition.path] = result
             results.append(result)
-    from ..report import print_report
+        from ..report import print_report
 
-    for result in results:
-        print_report(result)
-    elapsed = time.perf_counter() - started
-    written = write_results(results, out_dir, json_file, figures)
+        for result in results:
+            print_report(result)
+        elapsed = time.perf_counter() - started
+        written = write_results(results, out_dir, json_file, figures)
     for note in dict.fromkeys(" ".join(str(w.message).split()) for w in caught
                               if issubclass(w.category, (UserWarning, RuntimeWarning))):
         click.echo(f"warning: {note}", err=True)

@@ -122,22 +122,24 @@ def simulate(kind, direction, params, mass, parameter_set, excitation, fs, units
     values = _parse_params(kind, params)
     if mass is None:
         mass = DEFAULT_MASS[direction]
+    # Every warning (parameter range, loader notes, band limits) is printed as one line below.
     with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always", CommandRangeWarning)
+        warnings.simplefilter("always")
         suspension = _build(kind, direction, values, parameter_set)
-    notes = [str(w.message) for w in caught]
-    record, label = load_record_from_options(excitation, fs, units, columns)
-    if excitation is not None:
-        label = excitation.name
-    start, duration = resolve_window(record, start, duration)
-    hz = record.highpass_hz if highpass is None else float(highpass)
-    base = record.axis(direction, hz)
-    try:
-        result = run(suspension, mass, base, duration, start=start, substeps=substeps)
-    except SimulationError as exc:
-        raise SimulationError(str(exc).replace("(substeps=", "(--substeps ")) from None
-    metrics = result.metrics("Wd")
-    floor = floor_reference(record, direction, start, duration, hz, "Wd")
+        record, label = load_record_from_options(excitation, fs, units, columns)
+        if excitation is not None:
+            label = excitation.name
+        start, duration = resolve_window(record, start, duration)
+        hz = record.highpass_hz if highpass is None else float(highpass)
+        base = record.axis(direction, hz)
+        try:
+            result = run(suspension, mass, base, duration, start=start, substeps=substeps)
+        except SimulationError as exc:
+            raise SimulationError(str(exc).replace("(substeps=", "(--substeps ")) from None
+        metrics = result.metrics("Wd")
+        floor = floor_reference(record, direction, start, duration, hz, "Wd")
+    notes = list(dict.fromkeys(" ".join(str(w.message).split()) for w in caught
+                               if issubclass(w.category, (UserWarning, RuntimeWarning, CommandRangeWarning))))
     warning_list = [w for w in (floor.warning(f"direction {direction}"),) if w]
 
     if json_path is not None:

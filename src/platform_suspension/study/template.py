@@ -30,6 +30,9 @@ record = "default"              # the embedded synthetic excavator-cabin record,
                                 # relative to this file (CSV, .mat, .npz, .npy)
 # fs = 400.0                    # sampling rate [1/s] if the file states none
 # units = "m/s^2"               # unit of untagged acceleration columns ("g", "m/s^2", ...)
+# columns = "t,x,y,z"           # column names of a file without a header row
+# highpass_hz = 1.0             # band 0-highpass_hz removed before integration (the study: 1 Hz);
+                                # the report says how much of the floor's weighted vibration it removed
 
 # One table per direction of the platform: the moving mass and the number of springs of
 # stiffness k acting in that direction (k below is the stiffness of one spring).
