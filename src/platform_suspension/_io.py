@@ -230,3 +230,12 @@ def atomic_dir(path: str | os.PathLike) -> Iterator[Path]:
 def _default_dir_mode() -> int:
     """Permission bits a new folder gets from ``mkdir()``: 0o777 less the umask."""
     return 0o777 & ~_umask()
+
+
+def import_pandas():
+    """pandas, imported when a result is asked for as a table (an optional dependency)."""
+    try:
+        import pandas
+    except ImportError:
+        raise InputError("to_pandas() needs pandas, which is not installed; pip install pandas") from None
+    return pandas

@@ -22,6 +22,8 @@ _COMMANDS = {
     "damper": (".damper:damper", "MR dampers from test data: predict, identify, sizing."),
     "calibrate": (".calibrate:calibrate", "Rerun the calibrations of the default excitation and MR dampers."),
     "study": (".study:study", "Write and run a study file of your own machine."),
+    "pareto": (".pareto:pareto", "Pareto fronts of travel and comfort (NSGA-II)."),
+    "fleet": (".fleet:fleet", "Many records: evaluate one design on each, or optimise one for all."),
 }
 
 

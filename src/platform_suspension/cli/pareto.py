@@ -1,0 +1,98 @@
+"""`platform-suspension pareto`: the trade-off between travel and comfort (NSGA-II fronts)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import click
+
+from .options import load_record_from_options, record_options
+from .tradeoff_options import interval_option, parse_intervals, scheduler_option
+
+SUSPENSIONS = ("passive", "skyhook", "mr")
+
+
+@click.command(name="pareto")
+@click.option("--suspension", type=click.Choice(SUSPENSIONS + ("all",)), required=True,
+              help="Suspension of the study; all: the three on one figure, each with its Eq. 27 optimum.")
+@click.option("--direction", type=click.Choice(["x", "y"]), required=True, help="Platform unit.")
+@click.option("--study", "study_path", type=click.Path(dir_okay=False, path_type=Path), default=None,
+              metavar="FILE.toml", help="Study file (default the paper's two-unit study).")
+@click.option("--excitation", type=click.Path(dir_okay=False, path_type=Path), default=None, metavar="RECORD",
+              help="Acceleration record; default the study's.")
+@record_options
+@interval_option
+@click.option("--population", type=int, default=40, show_default=True, help="NSGA-II population.")
+@click.option("--generations", type=int, default=40, show_default=True, help="NSGA-II generations.")
+@click.option("--seed", type=int, default=0, show_default=True, help="Seed (same seed, same front).")
+@scheduler_option
+@click.option("--json", "json_path", type=click.Path(dir_okay=False, path_type=Path), default=None,
+              metavar="FILE", help="Write the front(s) as JSON.")
+@click.option("--out", "out_dir", type=click.Path(file_okay=False, path_type=Path), default=None, metavar="DIR",
+              help="Write the JSON and the figure (fronts with the Eq. 27 optima) into DIR.")
+def pareto(suspension, direction, study_path, excitation, fs, units, columns, intervals, population,
+           generations, seed, scheduler, json_path, out_dir) -> None:
+    """Non-dominated designs in (RMS relative displacement, weighted RMS acceleration).
+
+    The front is found by NSGA-II on the compiled batch simulation over the study's window;
+    its hypervolume (pymoo's indicator) is given up to the reference point printed with it.
+    """
+    from rich.console import Console
+    from rich.markup import escape
+    from rich.table import Table
+
+    from .._io import atomic_dir, check_output_dir, check_output_path, write_json_atomic
+    from ..report import ProgressBars
+    from ..study import load_excitation, load_study
+    from ..study.pareto import pareto_case
+    from ..study.scheduler import make_scheduler
+
+    if json_path is not None:
+        check_output_path(json_path, ".json")
+    if out_dir is not None:
+        check_output_dir(out_dir)
+    bounds = parse_intervals(intervals)
+    study = load_study(study_path)
+    names = SUSPENSIONS if suspension == "all" else (suspension,)
+    for name in names:
+        study.case(name, direction)
+    if excitation is None:
+        load_record_from_options(None, fs, units, columns)  # refuses --fs etc. without a file
+        record, label = load_excitation(study), "the study's record"
+    else:
+        record, label = load_record_from_options(excitation, fs, units, columns)
+    with_paper = study.packaged and excitation is None and study.excitation.is_default
+    fronts = {}
+    with make_scheduler(scheduler) as sched:
+        for name in names:
+            fronts[name] = pareto_case(study, name, direction, record, intervals=bounds or None,
+                                       population_size=population, generations=generations, seed=seed,
+                                       scheduler=sched, progress=ProgressBars(),
+                                       with_optimum=out_dir is not None or suspension == "all",
+                                       with_paper=with_paper)
+    data = (fronts[names[0]].to_dict() if len(names) == 1
+            else {"direction": direction, "fronts": {n: f.to_dict() for n, f in fronts.items()}})
+    console = Console(highlight=False, soft_wrap=True)
+    console.print(f"Pareto fronts, direction {direction}, {label}: window {study.window_start_s:g} s + "
+                  f"{study.integration_time_s:g} s, NSGA-II {population} x {generations}, seed {seed}")
+    table = Table(show_header=True, header_style="bold")
+    for col in ("suspension", "points", "travel [mm]", "a_w [m/s^2]", "hypervolume", "reference point"):
+        table.add_column(escape(col), justify="left" if col == "suspension" else "right")
+    for name, cf in fronts.items():
+        F = cf.front.F
+        ref = cf.front.reference_point
+        table.add_row(name, str(len(cf.front)), f"{1e3 * F[:, 0].min():.3f}-{1e3 * F[:, 0].max():.3f}",
+                      f"{F[:, 1].min():.4f}-{F[:, 1].max():.4f}", f"{cf.hypervolume():.4g}",
+                      f"({1e3 * ref[0]:.3f} mm, {ref[1]:.4f})")
+    console.print(table, soft_wrap=False)
+    if json_path is not None:
+        write_json_atomic(json_path, data)
+        console.print(f"wrote {json_path}")
+    if out_dir is not None:
+        from ..report.figures import save_figure
+        from ..report.tradeoff import plot_fronts
+
+        with atomic_dir(out_dir) as tmp:
+            write_json_atomic(tmp / f"pareto_{direction}.json", data)
+            save_figure(plot_fronts(fronts, direction), tmp / f"pareto_{direction}.png")
+        console.print(f"wrote {out_dir}/pareto_{direction}.json, pareto_{direction}.png")

@@ -1,0 +1,436 @@
+"""Many records: one design through a fleet of records, and one design for the whole fleet.
+
+:func:`evaluate_fleet` runs every record of a folder (or a glob pattern) through one design of
+a two-unit study's suspension and returns, per record and direction, the platform's weighted
+RMS acceleration a_w (Eq. 28) and RMS travel (Eq. 29) with the floor's a_w over the same
+window after the same high-pass (the rigid-mount reference). A record that cannot be read or
+evaluated is reported by name and skipped (or stops the run, ``strict=True``); the others'
+results are kept. :func:`optimise_fleet` finds one design for the whole fleet: Eq. 27 on the
+fleet's aggregated metrics (mean, worst or 95th percentile over the records), nominal at the
+interval midpoints.
+
+Records are read one at a time (a fleet need not fit in memory for an evaluation); the work
+runs on a scheduler (:mod:`.scheduler`), bit-identical whatever it is.
+"""
+
+from __future__ import annotations
+
+import glob as globmod
+import os
+from collections import deque
+from dataclasses import dataclass, field
+from pathlib import Path
+from types import MappingProxyType
+from typing import Mapping, Sequence
+
+import numpy as np
+
+from ..errors import InputError, SimulationError
+from ..platforms import TwoUnitPlatform
+from ..platforms.base import check_window
+from .scheduler import LocalScheduler, ScheduledEvaluation, UnitTask, evaluate_block
+
+#: File suffixes a folder of records is searched for.
+RECORD_SUFFIXES = (".csv", ".txt", ".mat", ".npz", ".npy")
+#: How the records' metrics are combined into the fleet's.
+AGGREGATES = ("mean", "max", "p95")
+#: Errors that make a record skipped rather than the run stopped.
+RECORD_ERRORS = (InputError, SimulationError, OSError, ValueError)
+#: Keys of a row, in order (the JSON's and the table's columns).
+ROW_KEYS = ("record", "direction", "weighted_rms_acceleration_m_s2", "rms_relative_displacement_m",
+            "floor_weighted_rms_acceleration_m_s2", "window_start_s", "window_duration_s", "highpass_hz")
+
+
+def record_files(source) -> list[Path]:
+    """The record files of a folder (its files with a record suffix) or a glob pattern, sorted.
+
+    Raises
+    ------
+    InputError
+        Nothing matched.
+    """
+    text = os.fspath(source)
+    path = Path(text)
+    if path.is_dir():
+        files = sorted(p for p in path.iterdir() if p.is_file() and p.suffix.lower() in RECORD_SUFFIXES)
+        if not files:
+            raise InputError(f"folder {text!r} holds no record files ({', '.join(RECORD_SUFFIXES)}); "
+                             "give a folder of records or a glob pattern")
+        return files
+    files = sorted(Path(p) for p in globmod.glob(text) if Path(p).is_file())
+    if not files:
+        raise InputError(f"no record files match {text!r}; give a folder of records or a glob pattern like 'runs/*.csv'")
+    return files
+
+
+def aggregate(values: np.ndarray, how: str, axis: int = 0) -> np.ndarray:
+    """Combine per-record metrics: ``mean``, ``max`` (the worst) or ``p95`` (95th percentile, linear)."""
+    if how == "mean":
+        return np.mean(values, axis=axis)
+    if how == "max":
+        return np.max(values, axis=axis)
+    if how == "p95":
+        return np.percentile(values, 95.0, axis=axis)
+    raise InputError(f"unknown aggregate {how!r}; choose {', '.join(AGGREGATES)}")
+
+
+def record_window(record, start_s: float | None, duration_s: float | None) -> tuple[float, float]:
+    """The window of a record: ``default_window(record)`` unless `start_s` / `duration_s` are given."""
+    from ..excitation import default_window
+
+    d_start, d_duration = default_window(record)
+    if start_s is None and duration_s is None:
+        return float(d_start), float(d_duration)
+    start = d_start if start_s is None else float(start_s)
+    total = record.n_samples / record.fs
+    duration = (total - start) if duration_s is None else float(duration_s)
+    return float(start), float(duration)
+
+
+def fleet_case(study, suspension: str, direction: str, params: Mapping[str, float] | None = None):
+    """The study's case, checked against the design `params` (every design variable, no other)."""
+    case = study.case(suspension, direction)
+    if params is not None:
+        names = [v.name for v in case.variables]
+        unknown = [n for n in params if n not in names]
+        if unknown:
+            raise InputError(f"--param {unknown[0]} does not apply to {suspension} {direction}; it takes {', '.join(names)}")
+        missing = [n for n in names if n not in params]
+        if missing:
+            raise InputError(f"{suspension} needs {', '.join('--param ' + m + '=...' for m in missing)}")
+    return case
+
+
+@dataclass(frozen=True)
+class FleetRow:
+    """One record in one direction (see :data:`ROW_KEYS`; metrics in m/s^2 and m, windows in s, Hz)."""
+
+    record: str
+    direction: str
+    weighted_rms_acceleration_m_s2: float
+    rms_relative_displacement_m: float
+    floor_weighted_rms_acceleration_m_s2: float
+    window_start_s: float
+    window_duration_s: float
+    highpass_hz: float
+
+    def to_dict(self) -> dict:
+        return {k: getattr(self, k) for k in ROW_KEYS}
+
+
+def rows_frame(rows: Sequence[FleetRow]):
+    """pandas DataFrame of rows, columns :data:`ROW_KEYS`."""
+    from .._io import import_pandas
+
+    pd = import_pandas()
+    return pd.DataFrame([r.to_dict() for r in rows], columns=list(ROW_KEYS))
+
+
+def summary(rows: Sequence[FleetRow]) -> dict:
+    """Per direction: mean, worst and 95th percentile of a_w, travel and the floor's a_w."""
+    out: dict = {}
+    for d in sorted({r.direction for r in rows}):
+        sel = [r for r in rows if r.direction == d]
+        stats = {}
+        for key in ("weighted_rms_acceleration_m_s2", "rms_relative_displacement_m",
+                    "floor_weighted_rms_acceleration_m_s2"):
+            v = np.array([getattr(r, key) for r in sel])
+            stats[key] = {"mean": float(np.mean(v)), "max": float(np.max(v)), "p95": float(np.percentile(v, 95.0))}
+        out[d] = {"records": len(sel), **stats}
+    return out
+
+
+@dataclass(frozen=True)
+class FleetEvaluation:
+    """One design through many records.
+
+    Attributes
+    ----------
+    suspension : str
+    parameters : Mapping[str, float]
+        The design.
+    rows : tuple of FleetRow
+        Per record (file order) and direction.
+    skipped : tuple of (str, str)
+        ``(record, error)`` of each record not evaluated.
+    """
+
+    suspension: str
+    parameters: Mapping[str, float]
+    rows: tuple[FleetRow, ...]
+    skipped: tuple[tuple[str, str], ...] = ()
+
+    def summary(self) -> dict:
+        return summary(self.rows)
+
+    def to_dict(self) -> dict:
+        return {"suspension": self.suspension, "parameters": dict(self.parameters),
+                "rows": [r.to_dict() for r in self.rows],
+                "skipped": [{"record": n, "error": e} for n, e in self.skipped],
+                "summary": self.summary()}
+
+    def to_pandas(self):
+        return rows_frame(self.rows)
+
+
+def load_record(path: Path, fs=None, units=None, columns=None):
+    from .. import excitation
+
+    return excitation.load(path, fs=fs, units=units, columns=columns)
+
+
+def record_units(study, record, directions, highpass_hz, start_s, duration_s, case_of, label):
+    """Per direction: (base motion, UnitTask, row stub with the floor's a_w) of one record."""
+    from .. import excitation
+    from ..iso2631 import weighted_rms
+
+    platform = TwoUnitPlatform()
+    start, duration = record_window(record, start_s, duration_s)
+    hp = float(record.highpass_hz if highpass_hz is None else highpass_hz)
+    out = []
+    for d in directions:
+        direction = study.directions[d]
+        axis = direction.record_axis
+        base = record.axis(axis, highpass_hz=hp)
+        check_window(base.duration_s, base.fs, start, duration, f"{axis} axis of {label}")
+        floor = excitation.highpassed_acceleration(record, axis, hp, start, duration)
+        a_floor = float(weighted_rms(floor, record.fs, study.weighting))
+        task = UnitTask(case_of(d), platform.k_factor(study, d), direction.mass_kg, duration, start, study.weighting)
+        out.append((base, task, dict(record=label, direction=d, floor_weighted_rms_acceleration_m_s2=a_floor,
+                                     window_start_s=start, window_duration_s=duration, highpass_hz=hp)))
+    return out
+
+
+def evaluate_fleet(source, suspension: str, params: Mapping[str, float], *, study=None,
+                   directions: Sequence[str] = ("x",), fs=None, units=None, columns=None, highpass_hz=None,
+                   start_s=None, duration_s=None, strict: bool = False, scheduler=None,
+                   progress=None) -> FleetEvaluation:
+    """Every record of `source` through one design (per record and direction: a_w, travel, floor a_w).
+
+    Parameters
+    ----------
+    source : str, path or sequence of paths
+        A folder of records, a glob pattern, or the files themselves.
+    suspension : str
+        A suspension of the study (``"passive"``, ``"skyhook"``, ``"mr"``).
+    params : mapping
+        The design: every design variable of the case, in SI units (k is one of the four springs).
+    study : StudyDefinition, optional
+        Masses, models and damper sets; default the packaged two-unit study.
+    directions : sequence of str, default ("x",)
+    fs, units, columns : optional
+        Passed to :func:`platform_suspension.excitation.load` for every file.
+    highpass_hz : float, optional
+        Cut-off of the integration's high-pass [Hz]; default each record's own (1 Hz).
+    start_s, duration_s : float, optional
+        The window [s]; default per record :func:`~platform_suspension.excitation.default_window`.
+    strict : bool, default False
+        Stop at the first bad record (an :class:`InputError` naming it) instead of skipping it.
+    scheduler : LocalScheduler or DaskScheduler, optional
+        Default in process.
+    progress : callable, optional
+        ``progress(done, total, text)`` after every record.
+
+    Returns
+    -------
+    FleetEvaluation
+    """
+    from . import load_study
+
+    study = load_study() if study is None else study
+    directions = tuple(directions)
+    cases = {d: fleet_case(study, suspension, d, params) for d in directions}
+    files = [Path(p) for p in source] if isinstance(source, (list, tuple)) else record_files(source)
+    scheduler = LocalScheduler() if scheduler is None else scheduler
+    rows: list[FleetRow] = []
+    skipped: list[tuple[str, str]] = []
+    in_flight: deque = deque()
+    window = 2 * max(1, scheduler.n_workers)
+    done = 0
+
+    def fail(label: str, exc: Exception) -> None:
+        if strict:
+            raise InputError(f"record {label}: {exc}; fix or remove it, or drop --strict to skip it") from None
+        skipped.append((label, str(exc)))
+
+    def collect() -> None:
+        nonlocal done
+        label, items = in_flight.popleft()
+        try:
+            values = [(stub, scheduler.result(f)) for stub, f, _ in items]
+        except RECORD_ERRORS as exc:
+            fail(label, exc)
+            values = []
+        finally:
+            for _, _, h in items:
+                scheduler.forget(h)
+        for stub, F in values:
+            rows.append(FleetRow(weighted_rms_acceleration_m_s2=float(F[0, 0]),
+                                 rms_relative_displacement_m=float(F[0, 1]), **stub))
+        done += 1
+        if progress is not None:
+            progress(done, len(files), label)
+
+    for path in files:
+        label = path.name
+        try:
+            record = load_record(path, fs, units, columns)
+            units_ = record_units(study, record, directions, highpass_hz, start_s, duration_s,
+                                  cases.__getitem__, label)
+        except RECORD_ERRORS as exc:
+            fail(label, exc)
+            done += 1
+            if progress is not None:
+                progress(done, len(files), label)
+            continue
+        items = []
+        for base, task, stub in units_:
+            X = np.array([[float(params[n]) for n in task.names]])
+            h = scheduler.share(base)
+            items.append((stub, scheduler.submit(evaluate_block, h, task, X), h))
+        del record, units_
+        in_flight.append((label, items))
+        while len(in_flight) > window:
+            collect()
+    while in_flight:
+        collect()
+    # Skipped records in file order, evaluated ones already are.
+    order = {p.name: i for i, p in enumerate(files)}
+    skipped.sort(key=lambda s: order.get(s[0], 0))
+    return FleetEvaluation(suspension, MappingProxyType({k: float(v) for k, v in params.items()}),
+                           tuple(rows), tuple(skipped))
+
+
+@dataclass(frozen=True)
+class FleetOptimum:
+    """One design for the whole fleet (Eq. 27 on the aggregated metrics).
+
+    Attributes
+    ----------
+    suspension, direction, aggregate : str
+    parameters : Mapping[str, float]
+        The optimum design.
+    intervals : Mapping[str, list]
+        ``{variable: [lower, upper]}``.
+    rows : tuple of FleetRow
+        Per record: the optimum's metrics.
+    skipped : tuple of (str, str)
+    optimization : OptimizationResult
+        The search (its objectives are the aggregated metrics).
+    """
+
+    suspension: str
+    direction: str
+    aggregate: str
+    parameters: Mapping[str, float]
+    intervals: Mapping[str, list]
+    rows: tuple[FleetRow, ...]
+    skipped: tuple[tuple[str, str], ...] = ()
+    optimization: object = field(default=None, repr=False)
+
+    def windows(self):
+        """``(start, duration)`` if every record shares it, else ``{record: value}`` of each."""
+        starts = {r.record: r.window_start_s for r in self.rows}
+        durations = {r.record: r.window_duration_s for r in self.rows}
+        one = len(set(starts.values())) == 1 and len(set(durations.values())) == 1
+        if one:
+            return next(iter(starts.values())), next(iter(durations.values()))
+        return starts, durations
+
+    def to_dict(self) -> dict:
+        start, duration = self.windows()
+        res = self.optimization
+        return {"suspension": self.suspension, "direction": self.direction, "aggregate": self.aggregate,
+                "parameters": dict(self.parameters), "intervals": {k: list(v) for k, v in self.intervals.items()},
+                "window_start_s": start, "window_duration_s": duration,
+                "aggregated": {"weighted_rms_acceleration_m_s2": float(res.objectives["f_acc"]),
+                               "rms_relative_displacement_m": float(res.objectives["f_disp"])},
+                "f_op": float(res.fun), "seed": int(res.seed),
+                "rows": [r.to_dict() for r in self.rows],
+                "skipped": [{"record": n, "error": e} for n, e in self.skipped]}
+
+    def to_pandas(self):
+        return rows_frame(self.rows)
+
+
+class FleetEvaluationFunction:
+    """``evaluate(X)`` of a fleet problem: every record's batch, then the aggregate."""
+
+    def __init__(self, scheduled: ScheduledEvaluation, how: str) -> None:
+        self.scheduled = scheduled
+        self.how = how
+
+    def __call__(self, X) -> dict:
+        F = self.scheduled.per_base(X)  # (records, n, 2)
+        agg = aggregate(F, self.how, axis=0)
+        return {"f_acc": agg[:, 0], "f_disp": agg[:, 1]}
+
+
+def optimise_fleet(source, suspension: str, direction: str, *, study=None, aggregate_by: str = "mean",
+                   intervals=None, fs=None, units=None, columns=None, highpass_hz=None, start_s=None,
+                   duration_s=None, strict: bool = False, seed: int = 0, scheduler=None,
+                   progress=None) -> FleetOptimum:
+    """One design for every record of `source`: Eq. 27 on the fleet's aggregated f_acc and f_disp.
+
+    Parameters
+    ----------
+    source, suspension, study, fs, units, columns, highpass_hz, start_s, duration_s, strict, scheduler :
+        As :func:`evaluate_fleet`.
+    direction : str
+    aggregate_by : {"mean", "max", "p95"}, default "mean"
+        How the records' f_acc and f_disp are combined (each separately) before Eq. 27.
+    intervals : mapping, optional
+        ``{variable: (lower, upper)}`` replacing the study's.
+    seed : int, default 0
+    progress : callable, optional
+        ``progress(label, total)`` -> context manager yielding ``advance(generation, best)``.
+
+    Returns
+    -------
+    FleetOptimum
+    """
+    from ..optimization import Problem, WeightedSum, minimize
+    from . import load_study
+    from .pareto import with_intervals
+
+    if aggregate_by not in AGGREGATES:
+        raise InputError(f"unknown aggregate {aggregate_by!r}; choose {', '.join(AGGREGATES)}")
+    study = with_intervals(load_study() if study is None else study, suspension, direction, intervals)
+    case = fleet_case(study, suspension, direction)
+    files = [Path(p) for p in source] if isinstance(source, (list, tuple)) else record_files(source)
+    bases, tasks, stubs, skipped = [], [], [], []
+    for path in files:
+        try:
+            record = load_record(path, fs, units, columns)
+            (base, task, stub), = record_units(study, record, (direction,), highpass_hz, start_s, duration_s,
+                                               lambda d: case, path.name)
+        except RECORD_ERRORS as exc:
+            if strict:
+                raise InputError(f"record {path.name}: {exc}; fix or remove it, or drop --strict to skip it") from None
+            skipped.append((path.name, str(exc)))
+            continue
+        bases.append(base)
+        tasks.append(task)
+        stubs.append(stub)
+    if not bases:
+        raise InputError(f"no record of {os.fspath(source)!r} could be used; the first error: {skipped[0][1]}")
+    scheduler = LocalScheduler() if scheduler is None else scheduler
+    scheduled = ScheduledEvaluation(scheduler, bases, tasks)
+    del bases
+    try:
+        problem = Problem(case.variables, FleetEvaluationFunction(scheduled, aggregate_by),
+                          objectives=("f_acc", "f_disp"), name=f"fleet {suspension} {direction}")
+        kwargs = dict(scalarization=WeightedSum(study.weight), seed=seed)
+        if progress is None:
+            res = minimize(problem, study.algorithm, study.termination, **kwargs)
+        else:
+            with progress(f"fleet {suspension} {direction}", study.termination.max_generations) as advance:
+                res = minimize(problem, study.algorithm, study.termination, callback=advance, **kwargs)
+        F = scheduled.per_base(res.x[None, :])[:, 0, :]
+    finally:
+        scheduled.close()
+    rows = tuple(FleetRow(weighted_rms_acceleration_m_s2=float(f[0]), rms_relative_displacement_m=float(f[1]), **s)
+                 for s, f in zip(stubs, F))
+    return FleetOptimum(suspension, direction, aggregate_by, MappingProxyType(dict(res.parameters)),
+                        MappingProxyType({v.name: [v.lower, v.upper] for v in case.variables}), rows,
+                        tuple(skipped), res)

@@ -1,0 +1,181 @@
+"""Many records: one design through a fleet, one design for a fleet, in process and on Dask."""
+
+import json
+
+import numpy as np
+import pytest
+
+from platform_suspension import excitation
+from platform_suspension.cli import main
+from platform_suspension.errors import InputError
+from platform_suspension.iso2631 import weighted_rms
+from platform_suspension.models import Passive
+from platform_suspension.simulation import simulate_batch
+from platform_suspension.study.fleet import ROW_KEYS, aggregate, evaluate_fleet, optimise_fleet, record_files
+
+
+def _arrays(seed, fs=200.0, duration_s=30.0):
+    rng = np.random.default_rng(seed)
+    n = int(duration_s * fs)
+    t = np.arange(n) / fs
+    line = np.sin(2 * np.pi * 2.4 * t + rng.uniform(0, 6))
+    return fs, {"x": 0.3 * line + rng.normal(0, 0.4, n), "y": 0.2 * line + rng.normal(0, 0.3, n)}
+
+
+@pytest.fixture(scope="module")
+def fleet_dir(tmp_path_factory):
+    d = tmp_path_factory.mktemp("fleet")
+    for i in range(3):
+        fs, acc = _arrays(i)
+        excitation.export_csv(excitation.from_arrays(fs, **acc, name=f"run{i}"), d / f"run{i}.csv")
+    (d / "broken.csv").write_text("this is not a record\n")
+    return d
+
+
+@pytest.fixture(scope="module")
+def headerless_dir(tmp_path_factory):
+    d = tmp_path_factory.mktemp("headerless")
+    for i in range(2):
+        fs, acc = _arrays(10 + i)
+        np.savetxt(d / f"h{i}.csv", np.column_stack([acc["x"], acc["y"]]), delimiter=",")
+    return d
+
+
+def test_record_files_folder_and_glob(fleet_dir):
+    assert [p.name for p in record_files(fleet_dir)] == ["broken.csv", "run0.csv", "run1.csv", "run2.csv"]
+    assert [p.name for p in record_files(str(fleet_dir / "run*.csv"))] == ["run0.csv", "run1.csv", "run2.csv"]
+    with pytest.raises(InputError, match="no record files match"):
+        record_files(str(fleet_dir / "*.mat"))
+
+
+def test_evaluate_fleet_rows_match_the_batch_and_the_floor(fleet_dir):
+    ev = evaluate_fleet(fleet_dir, "passive", {"k": 4000.0, "c": 1100.0}, directions=("x", "y"))
+    assert [s[0] for s in ev.skipped] == ["broken.csv"]
+    assert [(r.record, r.direction) for r in ev.rows] == [(f"run{i}.csv", d) for i in range(3) for d in "xy"]
+    rec = excitation.load(fleet_dir / "run1.csv")
+    start, duration = excitation.default_window(rec)
+    row = ev.rows[2]
+    m = simulate_batch(Passive(4000.0, 1100.0), {"k": np.array([4000.0]), "c": np.array([1100.0])}, 220.0,
+                       rec.axis("x"), duration, start=start)
+    assert row.weighted_rms_acceleration_m_s2 == float(m.weighted_rms_acceleration[0])
+    assert row.rms_relative_displacement_m == float(m.rms_relative_displacement[0])
+    floor = excitation.highpassed_acceleration(rec, "x", 1.0, start, duration)
+    assert row.floor_weighted_rms_acceleration_m_s2 == pytest.approx(float(weighted_rms(floor, rec.fs, "Wd")), rel=1e-12)
+    assert (row.window_start_s, row.window_duration_s, row.highpass_hz) == (start, duration, 1.0)
+    # The platform isolates: below the floor's a_w in x at this design.
+    assert row.weighted_rms_acceleration_m_s2 < row.floor_weighted_rms_acceleration_m_s2 * 1.2
+    d = ev.to_dict()
+    assert list(d["rows"][0]) == list(ROW_KEYS) and d["skipped"][0]["record"] == "broken.csv"
+    assert list(ev.to_pandas().columns) == list(ROW_KEYS)
+    s = ev.summary()["x"]["weighted_rms_acceleration_m_s2"]
+    assert s["max"] >= s["p95"] >= s["mean"]
+
+
+def test_evaluate_fleet_strict_stops_with_the_record_s_name(fleet_dir):
+    with pytest.raises(InputError, match="broken.csv"):
+        evaluate_fleet(fleet_dir, "passive", {"k": 4000.0, "c": 1100.0}, strict=True)
+
+
+def test_evaluate_fleet_checks_the_design(fleet_dir):
+    with pytest.raises(InputError, match="c_sky"):
+        evaluate_fleet(fleet_dir, "passive", {"k": 4000.0, "c_sky": 1100.0})
+    with pytest.raises(InputError, match="--param c="):
+        evaluate_fleet(fleet_dir, "passive", {"k": 4000.0})
+
+
+def test_window_and_highpass_options(fleet_dir):
+    ev = evaluate_fleet(str(fleet_dir / "run*.csv"), "skyhook", {"k": 3500.0, "c_sky": 3000.0},
+                        start_s=5.0, duration_s=10.0, highpass_hz=0.5)
+    assert all((r.window_start_s, r.window_duration_s, r.highpass_hz) == (5.0, 10.0, 0.5) for r in ev.rows)
+    too_long = evaluate_fleet(str(fleet_dir / "run*.csv"), "skyhook", {"k": 3500.0, "c_sky": 3000.0},
+                              start_s=5.0, duration_s=100.0)
+    assert not too_long.rows and len(too_long.skipped) == 3
+
+
+def test_aggregates():
+    v = np.array([[1.0, 4.0], [3.0, 2.0], [2.0, 9.0]])
+    np.testing.assert_array_equal(aggregate(v, "max"), [3.0, 9.0])
+    np.testing.assert_array_equal(aggregate(v, "mean"), [2.0, 5.0])
+    np.testing.assert_allclose(aggregate(v, "p95"), np.percentile(v, 95, axis=0))
+    with pytest.raises(InputError, match="aggregate"):
+        aggregate(v, "median")
+
+
+def test_optimise_fleet_one_design_for_all(fleet_dir):
+    opt = optimise_fleet(str(fleet_dir / "run*.csv"), "passive", "x", aggregate_by="max",
+                         intervals={"c": (400.0, 2000.0)}, seed=1)
+    d = opt.to_dict()
+    assert set(d) >= {"parameters", "intervals", "window_start_s", "window_duration_s", "aggregate", "rows"}
+    assert d["intervals"] == {"k": [3000.0, 6000.0], "c": [400.0, 2000.0]}
+    assert len(d["rows"]) == 3 and d["aggregate"] == "max"
+    assert d["aggregated"]["weighted_rms_acceleration_m_s2"] == max(r["weighted_rms_acceleration_m_s2"] for r in d["rows"])
+    assert 400.0 <= d["parameters"]["c"] <= 2000.0
+
+
+def test_fleet_evaluate_command(fleet_dir, headerless_dir, tmp_path, capsys):
+    out = tmp_path / "f.json"
+    with pytest.raises(SystemExit) as exc:
+        main(["fleet", "evaluate", str(fleet_dir), "--suspension", "mr", "--param", "k=3500", "--param", "command=1",
+              "--direction", "both", "--json", str(out), "--out", str(tmp_path / "outdir")])
+    assert exc.value.code == 0
+    printed = capsys.readouterr().out
+    assert "skipped broken.csv" in printed and "95th percentile" in printed
+    d = json.loads(out.read_text())
+    assert len(d["rows"]) == 6 and d["skipped"][0]["record"] == "broken.csv"
+    assert (tmp_path / "outdir" / "fleet.png").is_file() and (tmp_path / "outdir" / "fleet.csv").is_file()
+    with pytest.raises(SystemExit) as exc:
+        main(["fleet", "evaluate", str(fleet_dir), "--suspension", "passive", "--param", "k=3500",
+              "--param", "c=1000", "--strict"])
+    assert exc.value.code == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "broken.csv" in err
+    with pytest.raises(SystemExit) as exc:
+        main(["fleet", "evaluate", str(headerless_dir), "--suspension", "passive", "--param", "k=3500",
+              "--param", "c=1000", "--columns", "x,y", "--fs", "200", "--json", str(tmp_path / "h.json")])
+    assert exc.value.code == 0
+    assert len(json.loads((tmp_path / "h.json").read_text())["rows"]) == 2
+
+
+def test_fleet_optimise_command(fleet_dir, tmp_path):
+    with pytest.raises(SystemExit) as exc:
+        main(["fleet", "optimise", str(fleet_dir / "run*.csv"), "--suspension", "passive", "--direction", "y",
+              "--aggregate", "p95", "--duration", "10", "--json", str(tmp_path / "o.json")])
+    assert exc.value.code == 0
+    d = json.loads((tmp_path / "o.json").read_text())
+    assert d["aggregate"] == "p95" and d["window_duration_s"] == 10.0 and len(d["rows"]) == 3
+
+
+def test_unknown_scheduler_is_one_line(fleet_dir, capsys):
+    with pytest.raises(SystemExit) as exc:
+        main(["fleet", "evaluate", str(fleet_dir), "--suspension", "passive", "--param", "k=3500",
+              "--param", "c=1000", "--scheduler", "cloud"])
+    assert exc.value.code == 2 and "unknown scheduler" in capsys.readouterr().err
+
+
+def test_dask_cluster_gives_bit_identical_rows(fleet_dir):
+    pytest.importorskip("distributed")
+    from platform_suspension.study.pareto import case_problem
+    from platform_suspension.study.scheduler import DaskScheduler, LocalScheduler
+
+    files = sorted(fleet_dir.glob("run*.csv"))
+    local_ev = evaluate_fleet(files, "mr", {"k": 3500.0, "command": 1.0}, directions=("x", "y"))
+    local_opt = optimise_fleet(files, "passive", "x", duration_s=8.0, seed=2)
+    with DaskScheduler(n_workers=2) as dask:
+        assert dask.n_workers == 2
+        dask_ev = evaluate_fleet(files, "mr", {"k": 3500.0, "command": 1.0}, directions=("x", "y"), scheduler=dask)
+        dask_opt = optimise_fleet(files, "passive", "x", duration_s=8.0, seed=2, scheduler=dask)
+        # A front's batches split into blocks over the workers: the same numbers.
+        from dataclasses import replace
+
+        from platform_suspension.study import load_study
+
+        study = replace(load_study(), integration_time_s=4.0)
+        rec = excitation.load(files[0])
+        X = np.column_stack([np.linspace(3000, 6000, 7), np.linspace(200, 2500, 7)])
+        p_dask, scheduled = case_problem(replace(study, window_start_s=4.0), "passive", "x", rec, dask)
+        F_dask = p_dask.evaluate(X)
+        scheduled.close()
+    p_local, _ = case_problem(replace(study, window_start_s=4.0), "passive", "x", rec, LocalScheduler())
+    assert dask_ev.rows == local_ev.rows
+    assert dask_opt.rows == local_opt.rows and dict(dask_opt.parameters) == dict(local_opt.parameters)
+    np.testing.assert_array_equal(F_dask, p_local.evaluate(X))

@@ -1,0 +1,137 @@
+"""Pareto fronts: the NSGA-II adapter, the front of a case against a brute-force grid, the command."""
+
+import json
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from platform_suspension import excitation
+from platform_suspension.cli import main
+from platform_suspension.errors import InputError
+from platform_suspension.optimization import (NSGA2, DifferentialEvolution, DesignVariable, Problem, Termination, grid_front,
+                                              hypervolume, non_dominated, pareto)
+from platform_suspension.study import load_study
+from platform_suspension.study.pareto import FRONT_OBJECTIVES, case_problem, pareto_case
+
+
+def _dominated_pairs(F):
+    n = 0
+    for i in range(len(F)):
+        n += int(np.sum(np.all(F <= F[i], axis=1) & np.any(F < F[i], axis=1)))
+    return n
+
+
+def test_non_dominated_filters_and_sorts():
+    F = np.array([[1.0, 5.0], [2.0, 2.0], [1.5, 6.0], [3.0, 1.0], [2.0, 2.0], [1.0, 5.5]])
+    assert list(non_dominated(F)) == [0, 1, 3]
+
+
+def test_nsga2_on_an_analytic_problem_is_seeded_and_non_dominated():
+    # ZDT1-like, two variables: the front is f2 = 1 - sqrt(f1) at x2 = 0.
+    problem = Problem([DesignVariable("a", 0, 1), DesignVariable("b", 0, 1)],
+                      lambda X: np.column_stack([X[:, 0], (1 + X[:, 1]) * (1 - np.sqrt(X[:, 0] / (1 + X[:, 1])))]),
+                      objectives=("f1", "f2"))
+    one = pareto(problem, NSGA2(population_size=30), Termination(max_generations=30), seed=3)
+    two = pareto(problem, NSGA2(population_size=30), Termination(max_generations=30), seed=3)
+    np.testing.assert_array_equal(one.X, two.X)
+    assert len(one) >= 20 and _dominated_pairs(one.F) == 0
+    # Up to (1.1, 1.1): the integral of 1.1 - (1 - sqrt(f1)) over [0, 1], plus 0.1 x 1.1 beyond f1 = 1.
+    exact = 0.1 + 2 / 3 + 0.11
+    assert one.hypervolume([1.1, 1.1]) == pytest.approx(exact, rel=0.01)
+    assert hypervolume(one.F, [1.1, 1.1]) == one.hypervolume([1.1, 1.1])
+
+
+def test_pareto_refuses_a_single_objective_algorithm_and_problem():
+    problem = Problem([DesignVariable("a", 0, 1)], lambda X: X[:, :1], objectives=("f",))
+    with pytest.raises(InputError, match="two objectives"):
+        pareto(problem)
+    two = Problem([DesignVariable("a", 0, 1)], lambda X: np.column_stack([X[:, 0], -X[:, 0]]), objectives=("f", "g"))
+    with pytest.raises(InputError, match="handles 1 objectives"):
+        pareto(two, DifferentialEvolution())
+
+
+@pytest.fixture(scope="module")
+def short_study():
+    return replace(load_study(), integration_time_s=4.0)
+
+
+@pytest.fixture(scope="module")
+def record():
+    return excitation.excavator_cabin()
+
+
+@pytest.fixture(scope="module")
+def passive_front(short_study, record):
+    return pareto_case(short_study, "passive", "x", record, population_size=40, generations=40, seed=0)
+
+
+def test_passive_front_matches_a_brute_force_grid(short_study, record, passive_front):
+    problem, _ = case_problem(short_study, "passive", "x", record)
+    grid = grid_front(problem, 61)  # the same batch evaluation over the same intervals
+    ref = 1.1 * np.maximum(passive_front.front.F.max(axis=0), grid.F.max(axis=0))
+    hv_nsga, hv_grid = passive_front.hypervolume(ref), grid.hypervolume(ref)
+    assert abs(hv_nsga / hv_grid - 1) < 0.01
+    assert _dominated_pairs(passive_front.front.F) == 0
+    assert len(passive_front.front) >= 20
+
+
+def test_front_is_deterministic_for_a_seed(short_study, record, passive_front):
+    again = pareto_case(short_study, "passive", "x", record, population_size=40, generations=40, seed=0)
+    np.testing.assert_array_equal(again.front.X, passive_front.front.X)
+    np.testing.assert_array_equal(again.front.F, passive_front.front.F)
+
+
+def test_front_dict_and_table(passive_front):
+    d = passive_front.to_dict()
+    assert d["intervals"] == {"k": [3000.0, 6000.0], "c": [200.0, 2500.0]}
+    assert d["window_start_s"] == 10.0 and d["window_duration_s"] == 4.0
+    assert set(d["points"][0]) == {"parameters", *FRONT_OBJECTIVES}
+    assert d["hypervolume"] == pytest.approx(passive_front.hypervolume()) and len(d["reference_point"]) == 2
+    df = passive_front.to_pandas()
+    assert list(df.columns) == ["k", "c", *FRONT_OBJECTIVES] and len(df) == len(d["points"])
+    json.dumps(d)
+
+
+def test_intervals_replace_the_study_s(short_study, record):
+    cf = pareto_case(short_study, "passive", "x", record, intervals={"c": (500.0, 1500.0)},
+                     population_size=12, generations=3, seed=1)
+    assert cf.to_dict()["intervals"]["c"] == [500.0, 1500.0]
+    assert np.all((cf.front.X[:, 1] >= 500.0) & (cf.front.X[:, 1] <= 1500.0))
+    with pytest.raises(InputError, match="not a design variable"):
+        pareto_case(short_study, "passive", "x", record, intervals={"c_sky": (1.0, 2.0)})
+
+
+def test_pareto_command_writes_json_and_figure(tmp_path, capsys):
+    out = tmp_path / "fronts"
+    with pytest.raises(SystemExit) as exc:
+        main(["pareto", "--suspension", "passive", "--direction", "y", "--population", "20", "--generations", "5",
+              "--interval", "c=300:2000", "--json", str(tmp_path / "p.json"), "--out", str(out)])
+    assert exc.value.code == 0
+    d = json.loads((tmp_path / "p.json").read_text())
+    assert d["intervals"]["c"] == [300.0, 2000.0] and d["points"]
+    assert d["paper"]["parameters"] == {"k": 3691.4, "c": 1169.1}  # the packaged study on the embedded record
+    assert "eq27_optimum" in d
+    assert (out / "pareto_y.png").stat().st_size > 0
+
+
+def test_pareto_command_one_line_errors(tmp_path, capsys):
+    with pytest.raises(SystemExit) as exc:
+        main(["pareto", "--suspension", "passive", "--direction", "x", "--interval", "c=5:1"])
+    assert exc.value.code == 2
+    assert capsys.readouterr().err.count("\n") == 1
+    with pytest.raises(SystemExit) as exc:
+        main(["pareto", "--suspension", "passive", "--direction", "x", "--json", str(tmp_path / "no" / "p.json")])
+    assert exc.value.code == 2
+
+
+def test_front_draws_on_given_axes(passive_front):
+    from platform_suspension.report.tradeoff import plot_front, plot_fronts
+
+    fig = plot_front(passive_front)
+    assert fig.axes[0].get_xlabel() == FRONT_OBJECTIVES[0]
+    ax = fig.axes[0]
+    assert passive_front.front.plot(ax, color="k") is ax
+    with pytest.raises(InputError, match="axes"):
+        passive_front.front.plot(None)
+    assert len(plot_fronts({"passive": passive_front}, "x").axes) == 1
