@@ -201,6 +201,94 @@ def record_units(study, record, directions, highpass_hz, start_s, duration_s, ca
     return out
 
 
+def stream_fleet(files: Sequence[Path], study, directions: Sequence[str], cases: Mapping, X, *, fs=None,
+                 units=None, columns=None, highpass_hz=None, start_s=None, duration_s=None, strict: bool = False,
+                 scheduler=None, progress=None, skipped: list | None = None):
+    """Evaluate the designs `X` on every record, reading one record at a time; yield in file order.
+
+    Each record is read, its base motions are shared with the scheduler and its tasks
+    submitted; at most ``2 n_workers`` records are in flight, so a fleet need not fit in memory.
+
+    Parameters
+    ----------
+    files : sequence of Path
+    study : StudyDefinition
+    directions : sequence of str
+    cases : mapping
+        ``{direction: SuspensionCase}``.
+    X : array_like
+        Designs, shape (n, n_var), columns in the order of each case's variables.
+    fs, units, columns, highpass_hz, start_s, duration_s, strict, scheduler, progress :
+        As :func:`evaluate_fleet`.
+    skipped : list, optional
+        Receives ``(record, error)`` of every record skipped.
+
+    Yields
+    ------
+    tuple
+        ``(record, [(row stub, F)])`` per record evaluated, F of shape (n, 2): (f_acc [m/s^2], f_disp [m]).
+    """
+    X = np.atleast_2d(np.asarray(X, dtype=float))
+    scheduler = LocalScheduler() if scheduler is None else scheduler
+    skipped = [] if skipped is None else skipped
+    in_flight: deque = deque()
+    window = 2 * max(1, scheduler.n_workers)
+    parts = None
+    done = 0
+
+    def fail(label: str, exc: Exception) -> None:
+        if strict:
+            raise InputError(f"record {label}: {exc}; fix or remove it, or drop --strict to skip it") from None
+        skipped.append((label, str(exc)))
+
+    def tick(label: str) -> None:
+        nonlocal done
+        done += 1
+        if progress is not None:
+            progress(done, len(files), label)
+
+    def collect():
+        label, items = in_flight.popleft()
+        try:
+            values = [(stub, np.vstack([scheduler.result(f) for f in fut])) for stub, fut, _ in items]
+        except RECORD_ERRORS as exc:
+            fail(label, exc)
+            values = None
+        finally:
+            for _, _, h in items:
+                scheduler.forget(h)
+        tick(label)
+        return label, values
+
+    from .scheduler import split
+
+    parts = split(X.shape[0], scheduler.blocks(X.shape[0]))
+    for path in files:
+        label = path.name
+        try:
+            record = load_record(path, fs, units, columns)
+            units_ = record_units(study, record, directions, highpass_hz, start_s, duration_s,
+                                  cases.__getitem__, label)
+        except RECORD_ERRORS as exc:
+            fail(label, exc)
+            tick(label)
+            continue
+        items = []
+        for base, task, stub in units_:
+            h = scheduler.share(base)
+            items.append((stub, [scheduler.submit(evaluate_block, h, task, X[p]) for p in parts], h))
+        del record, units_
+        in_flight.append((label, items))
+        while len(in_flight) > window:
+            label_, values = collect()
+            if values is not None:
+                yield label_, values
+    while in_flight:
+        label_, values = collect()
+        if values is not None:
+            yield label_, values
+
+
 def evaluate_fleet(source, suspension: str, params: Mapping[str, float], *, study=None,
                    directions: Sequence[str] = ("x",), fs=None, units=None, columns=None, highpass_hz=None,
                    start_s=None, duration_s=None, strict: bool = False, scheduler=None,
@@ -240,61 +328,17 @@ def evaluate_fleet(source, suspension: str, params: Mapping[str, float], *, stud
     study = load_study() if study is None else study
     directions = tuple(directions)
     cases = {d: fleet_case(study, suspension, d, params) for d in directions}
+    names = [v.name for v in next(iter(cases.values())).variables]
     files = [Path(p) for p in source] if isinstance(source, (list, tuple)) else record_files(source)
-    scheduler = LocalScheduler() if scheduler is None else scheduler
-    rows: list[FleetRow] = []
     skipped: list[tuple[str, str]] = []
-    in_flight: deque = deque()
-    window = 2 * max(1, scheduler.n_workers)
-    done = 0
-
-    def fail(label: str, exc: Exception) -> None:
-        if strict:
-            raise InputError(f"record {label}: {exc}; fix or remove it, or drop --strict to skip it") from None
-        skipped.append((label, str(exc)))
-
-    def collect() -> None:
-        nonlocal done
-        label, items = in_flight.popleft()
-        try:
-            values = [(stub, scheduler.result(f)) for stub, f, _ in items]
-        except RECORD_ERRORS as exc:
-            fail(label, exc)
-            values = []
-        finally:
-            for _, _, h in items:
-                scheduler.forget(h)
+    rows: list[FleetRow] = []
+    X = np.array([[float(params[n]) for n in names]])
+    for _, values in stream_fleet(files, study, directions, cases, X, fs=fs, units=units, columns=columns,
+                                  highpass_hz=highpass_hz, start_s=start_s, duration_s=duration_s,
+                                  strict=strict, scheduler=scheduler, progress=progress, skipped=skipped):
         for stub, F in values:
             rows.append(FleetRow(weighted_rms_acceleration_m_s2=float(F[0, 0]),
                                  rms_relative_displacement_m=float(F[0, 1]), **stub))
-        done += 1
-        if progress is not None:
-            progress(done, len(files), label)
-
-    for path in files:
-        label = path.name
-        try:
-            record = load_record(path, fs, units, columns)
-            units_ = record_units(study, record, directions, highpass_hz, start_s, duration_s,
-                                  cases.__getitem__, label)
-        except RECORD_ERRORS as exc:
-            fail(label, exc)
-            done += 1
-            if progress is not None:
-                progress(done, len(files), label)
-            continue
-        items = []
-        for base, task, stub in units_:
-            X = np.array([[float(params[n]) for n in task.names]])
-            h = scheduler.share(base)
-            items.append((stub, scheduler.submit(evaluate_block, h, task, X), h))
-        del record, units_
-        in_flight.append((label, items))
-        while len(in_flight) > window:
-            collect()
-    while in_flight:
-        collect()
-    # Skipped records in file order, evaluated ones already are.
     order = {p.name: i for i, p in enumerate(files)}
     skipped.sort(key=lambda s: order.get(s[0], 0))
     return FleetEvaluation(suspension, MappingProxyType({k: float(v) for k, v in params.items()}),
