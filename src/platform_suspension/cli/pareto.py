@@ -42,7 +42,7 @@ def pareto(suspension, direction, study_path, excitation, fs, units, columns, in
     from rich.table import Table
 
     from .._io import atomic_dir, check_output_dir, check_output_path, write_json_atomic
-    from ..report import ProgressBars
+    from ..report.tradeoff import FrontBars
     from ..study import load_excitation, load_study
     from ..study.pareto import pareto_case
     from ..study.scheduler import make_scheduler
@@ -67,7 +67,7 @@ def pareto(suspension, direction, study_path, excitation, fs, units, columns, in
         for name in names:
             fronts[name] = pareto_case(study, name, direction, record, intervals=bounds or None,
                                        population_size=population, generations=generations, seed=seed,
-                                       scheduler=sched, progress=ProgressBars(),
+                                       scheduler=sched, progress=FrontBars(),
                                        with_optimum=out_dir is not None or suspension == "all",
                                        with_paper=with_paper)
     data = (fronts[names[0]].to_dict() if len(names) == 1

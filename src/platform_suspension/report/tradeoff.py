@@ -9,6 +9,7 @@ printed summary (mean, worst, 95th percentile per direction).
 
 from __future__ import annotations
 
+import contextlib
 from typing import Mapping
 
 import numpy as np
@@ -18,6 +19,29 @@ from .figures import COLOURS
 
 #: Objective keys of a front, as the JSON names them, and their axis labels (in mm and m/s^2).
 FRONT_X, FRONT_Y = "rms_relative_displacement_m", "weighted_rms_acceleration_m_s2"
+
+
+class FrontBars:
+    """``progress(label, total)`` -> context manager yielding ``advance(generation, size)``.
+
+    One transient bar per front on standard error, showing the number of non-dominated
+    designs so far (what :func:`platform_suspension.study.pareto.pareto_case` takes as ``progress``).
+    """
+
+    @contextlib.contextmanager
+    def __call__(self, label: str, total: int):
+        from rich.console import Console
+        from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+        columns = (TextColumn("[bold]{task.description}"), BarColumn(), MofNCompleteColumn(),
+                   TextColumn("{task.fields[size]} non-dominated"), TimeElapsedColumn())
+        with Progress(*columns, console=Console(stderr=True), transient=True) as bar:
+            task = bar.add_task(label, total=total, size="-")
+
+            def advance(generation: int, size: float) -> None:
+                bar.update(task, completed=generation, size=f"{int(size)}")
+
+            yield advance
 
 
 def plot_front(front) -> Figure:
