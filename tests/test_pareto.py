@@ -123,6 +123,23 @@ def test_pareto_command_one_line_errors(tmp_path, capsys):
     with pytest.raises(SystemExit) as exc:
         main(["pareto", "--suspension", "passive", "--direction", "x", "--json", str(tmp_path / "no" / "p.json")])
     assert exc.value.code == 2
+    with pytest.raises(SystemExit) as exc:
+        main(["pareto", "--suspension", "passive", "--direction", "x", "--fs", "100"])
+    assert exc.value.code == 2 and "--excitation" in capsys.readouterr().err
+
+
+def test_pareto_command_on_a_record_file(tmp_path):
+    fs, n = 200.0, 8000
+    rng = np.random.default_rng(5)
+    rec = excitation.from_arrays(fs, x=rng.normal(0, 0.4, n), y=rng.normal(0, 0.3, n))
+    np.savetxt(tmp_path / "r.csv", np.column_stack([rec.accelerations["x"], rec.accelerations["y"]]), delimiter=",")
+    with pytest.raises(SystemExit) as exc:
+        main(["pareto", "--suspension", "skyhook", "--direction", "x", "--excitation", str(tmp_path / "r.csv"),
+              "--columns", "x,y", "--fs", "200", "--population", "12", "--generations", "3",
+              "--json", str(tmp_path / "p.json")])
+    assert exc.value.code == 0
+    d = json.loads((tmp_path / "p.json").read_text())
+    assert "paper" not in d and set(d["intervals"]) == {"k", "c_sky"}
 
 
 def test_front_draws_on_given_axes(passive_front):

@@ -6,6 +6,7 @@ from pathlib import Path
 
 import click
 
+from ..errors import InputError
 from .options import load_record_from_options, record_options
 from .tradeoff_options import interval_option, parse_intervals, scheduler_option
 
@@ -57,7 +58,9 @@ def pareto(suspension, direction, study_path, excitation, fs, units, columns, in
     for name in names:
         study.case(name, direction)
     if excitation is None:
-        load_record_from_options(None, fs, units, columns)  # refuses --fs etc. without a file
+        given = [n for n, v in (("--fs", fs), ("--units", units), ("--columns", columns)) if v is not None]
+        if given:
+            raise InputError(f"{given[0]} applies to a record file; give --excitation RECORD or drop it")
         record, label = load_excitation(study), "the study's record"
     else:
         record, label = load_record_from_options(excitation, fs, units, columns)

@@ -28,7 +28,7 @@ import numpy as np
 from ..errors import InputError, SimulationError
 from ..platforms import TwoUnitPlatform
 from ..platforms.base import check_window
-from .scheduler import LocalScheduler, ScheduledEvaluation, UnitTask, evaluate_block
+from .scheduler import LocalScheduler, ScheduledEvaluation, UnitTask, evaluate_block, split
 
 #: File suffixes a folder of records is searched for.
 RECORD_SUFFIXES = (".csv", ".txt", ".mat", ".npz", ".npy")
@@ -233,7 +233,7 @@ def stream_fleet(files: Sequence[Path], study, directions: Sequence[str], cases:
     skipped = [] if skipped is None else skipped
     in_flight: deque = deque()
     window = 2 * max(1, scheduler.n_workers)
-    parts = None
+    parts = split(X.shape[0], scheduler.blocks(X.shape[0]))
     done = 0
 
     def fail(label: str, exc: Exception) -> None:
@@ -260,9 +260,6 @@ def stream_fleet(files: Sequence[Path], study, directions: Sequence[str], cases:
         tick(label)
         return label, values
 
-    from .scheduler import split
-
-    parts = split(X.shape[0], scheduler.blocks(X.shape[0]))
     for path in files:
         label = path.name
         try:
