@@ -25,6 +25,7 @@ def main() -> None:
     import numba
     import numpy as np
 
+    from platform_suspension.errors import SimulationError
     from platform_suspension.simulation.plate import simulate_plate, simulate_plate_batch
     from platform_suspension.simulation.reference_plate import simulate_plate_reference
     from platform_suspension.study import default_record, load_study, run_study
@@ -49,12 +50,19 @@ def main() -> None:
         simulate_plate_batch(template, designs, record, d.integration_time_s, start=d.window_start_s)
         batch = time.perf_counter() - t
         t = time.perf_counter()
-        simulate_plate_reference(template, record, 1.0, start=d.window_start_s)
-        reference = time.perf_counter() - t
-        compiled = single * 1.0 / d.integration_time_s
+        try:
+            simulate_plate_reference(template, record, 1.0, start=d.window_start_s)
+        except SimulationError as exc:
+            # Two dampers per axis with continuously evaluated on-off laws slide: the adaptive
+            # solver cannot follow them (the compiled kernel's sub-step laws can).
+            reference_text = f"SciPy reference: {exc}"
+        else:
+            reference = time.perf_counter() - t
+            compiled = single * 1.0 / d.integration_time_s
+            reference_text = (f"SciPy reference {reference:5.1f} s per simulated second, "
+                              f"{reference / compiled:,.0f} x the compiled kernel")
         print(f"  {name:8s} substeps {run.substeps}: one {d.integration_time_s:g} s run {1e3 * single:7.1f} ms; "
-              f"batch of 40 {batch:5.2f} s ({40 / batch:6.1f} designs/s); SciPy reference {reference:5.1f} s per "
-              f"simulated second, {reference / compiled:,.0f} x the compiled kernel")
+              f"batch of 40 {batch:5.2f} s ({40 / batch:6.1f} designs/s); {reference_text}")
 
     if args.reproduce:
         t = time.perf_counter()
