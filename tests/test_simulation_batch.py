@@ -50,15 +50,19 @@ def test_batch_is_bit_identical_to_single_runs_and_deterministic(record, name):
 def test_batch_results_do_not_depend_on_the_number_of_threads(record):
     import numba
 
+    if numba.config.NUMBA_NUM_THREADS < 2:
+        pytest.skip("one numba thread on this machine: nothing to compare with")
     template, designs, mass, axis = TEMPLATES["bouc-wen"]
     n0 = numba.get_num_threads()
+    results = {}
     try:
-        numba.set_num_threads(1)
-        one = simulate_batch(template, designs, mass, record.axis(axis), 4.0)
+        for n in (1, 2):
+            numba.set_num_threads(n)
+            results[n] = simulate_batch(template, designs, mass, record.axis(axis), 4.0)
     finally:
         numba.set_num_threads(n0)
-    both = simulate_batch(template, designs, mass, record.axis(axis), 4.0)
-    np.testing.assert_array_equal(one.weighted_rms_acceleration, both.weighted_rms_acceleration)
+    np.testing.assert_array_equal(results[1].weighted_rms_acceleration, results[2].weighted_rms_acceleration)
+    np.testing.assert_array_equal(results[1].rms_relative_displacement, results[2].rms_relative_displacement)
 
 
 def test_batch_larger_than_one_block(record, monkeypatch):

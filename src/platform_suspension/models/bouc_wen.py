@@ -342,6 +342,7 @@ BOUC_WEN = DamperModel(
     z_end=z_end,
     static_offset=static_offset,
     z_rate=z_rate,
+    z_tolerance=1e-10,  # z lives on a +-1e-2 m envelope; tighter only costs the adaptive solver steps
     fastest_rate=fastest_rate,
     description="modified Bouc-Wen MR damper (Spencer et al. 1997), discrete skyhook command",
     kernel_code=dm.BOUC_WEN_CODE,

@@ -149,6 +149,8 @@ class DamperModel:
         ``z_rate(p, cc, r, rdot, y, z) -> z'``, the stiff state's rate in ODE form, for
         solvers that integrate it as an ordinary state (the SciPy reference); None for a model
         without z.
+    z_tolerance : float, default 1e-12
+        Absolute tolerance of z [its unit] for solvers that integrate it adaptively.
     fastest_rate : callable, optional
         ``fastest_rate(parameters, command, mass, n_dampers) -> float`` [1/s], the fastest
         mechanical rate the damper gives a unit of `mass` at `command`; the default time step
@@ -175,6 +177,7 @@ class DamperModel:
     z_end: Callable = no_internal_state_end
     static_offset: Callable = no_static_offset
     z_rate: Callable | None = None
+    z_tolerance: float = 1e-12
     fastest_rate: Callable | None = None
     description: str = ""
     references: tuple = field(default=())

@@ -42,7 +42,7 @@ from .engine import damper_model_of
 from .results import SimulationResult
 
 #: Absolute tolerances per state [m, m/s, m (y), m (z), command unit].
-_ATOL = {"x": 1e-9, "v": 1e-8, "y": 1e-9, "z": 1e-12, "lag": 1e-9}
+_ATOL = {"x": 1e-9, "v": 1e-8, "y": 1e-9, "lag": 1e-9}  # and z: the model's z_tolerance
 
 
 class _BudgetExceeded(Exception):
@@ -219,10 +219,17 @@ def simulate_reference(suspension, mass, base, duration=None, *, start=0.0, meth
         return model.rhs(state, ub, vb)
 
     t_end = (n - 1) * period
-    atol = np.array([_ATOL[name] for name in model.names])
+    atol = np.array([model.model.z_tolerance if name == "z" else _ATOL[name] for name in model.names])
+    times = np.arange(n) * period
+    half = np.clip(np.arange(n - 1) * period + 0.5 * period, 0.0, t_end)
+    # The samples and the half samples, interleaved: evaluated from each step's own interpolant
+    # as the solver goes (a stored dense output of a stiff run holds millions of steps).
+    t_eval = np.empty(2 * n - 1)
+    t_eval[0::2] = times
+    t_eval[1::2] = half
     try:
         sol = solve_ivp(fun, (0.0, t_end), model.initial_state(u[0], ud[0]), method=method, rtol=rtol,
-                        atol=atol, max_step=period, dense_output=True)
+                        atol=atol, max_step=period, t_eval=t_eval)
     except _BudgetExceeded as exc:
         raise SimulationError(
             f"reference solver for {suspension.label()} stalled at t = {exc.args[0]:.4g} s "
@@ -230,10 +237,8 @@ def simulate_reference(suspension, mass, base, duration=None, *, start=0.0, meth
         ) from None
     if not sol.success:
         raise SimulationError(f"reference solver failed for {suspension.label()}: {sol.message}")
-    times = np.arange(n) * period
-    states = sol.sol(times)
-    half = np.clip(np.arange(n - 1) * period + 0.5 * period, 0.0, t_end)
-    v_half = sol.sol(half)[1]
+    states = sol.y[:, 0::2]
+    v_half = sol.y[1, 1::2]
     acc = np.empty(n)
     acc[0] = (v_half[0] - states[1, 0]) / (0.5 * period)
     acc[1:-1] = np.diff(v_half) / period
