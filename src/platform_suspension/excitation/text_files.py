@@ -74,6 +74,25 @@ def read_csv(path: Path, columns=None) -> Table:
     return table
 
 
+def comment_setting(line: str, where: str, fs: float | None, units: str | None) -> tuple[float | None, str | None]:
+    """The sampling rate and acceleration unit a ``# key = value`` comment line states.
+
+    ``# fs = 400`` (also ``sampling_rate``, ``sample_rate``; an ``Hz`` suffix is allowed) and
+    ``# units = g``; any other comment leaves `fs` and `units` as given. Checked: a bad rate or
+    unit is an :class:`InputError` naming `where`.
+    """
+    m = COMMENT_KEY_VALUE.match(line)
+    if m:
+        key = m.group(1).strip().lower().replace(" ", "_")
+        value = m.group(2)
+        if key in FS_NAMES:
+            fs = positive_rate(re.sub(r"(?i)\s*(hz|1/s|samples/s|sps)$", "", value), where)
+        elif key in ("units", "unit", "acceleration_units"):
+            accel_factor(value, where)
+            units = value
+    return fs, units
+
+
 def csv_layout(path: Path, columns) -> CsvLayout:
     """Comment lines, header (or the `columns` given for a header-less file) and delimiter."""
     fs_file = units_file = None
@@ -85,16 +104,8 @@ def csv_layout(path: Path, columns) -> CsvLayout:
                 if not stripped:
                     continue
                 if stripped.startswith("#"):
-                    m = COMMENT_KEY_VALUE.match(stripped)
-                    if m:
-                        key = m.group(1).strip().lower().replace(" ", "_")
-                        value = m.group(2)
-                        if key in FS_NAMES:
-                            value = re.sub(r"(?i)\s*(hz|1/s|samples/s|sps)$", "", value)
-                            fs_file = positive_rate(value, f"line {lineno} of {path.name!r}")
-                        elif key in ("units", "unit", "acceleration_units"):
-                            accel_factor(value, f"line {lineno} of {path.name!r}")
-                            units_file = value
+                    fs_file, units_file = comment_setting(stripped, f"line {lineno} of {path.name!r}", fs_file,
+                                                          units_file)
                     continue
                 first = (lineno, stripped)
                 break
@@ -202,16 +213,7 @@ def read_csv_rows(path: Path, layout: CsvLayout) -> Table:
         if not stripped:
             continue
         if stripped.startswith("#"):
-            m = COMMENT_KEY_VALUE.match(stripped)
-            if m:
-                key = m.group(1).strip().lower().replace(" ", "_")
-                value = m.group(2)
-                if key in FS_NAMES:
-                    value = re.sub(r"(?i)\s*(hz|1/s|samples/s|sps)$", "", value)
-                    fs_file = positive_rate(value, f"line {lineno} of {path.name!r}")
-                elif key in ("units", "unit", "acceleration_units"):
-                    accel_factor(value, f"line {lineno} of {path.name!r}")
-                    units_file = value
+            fs_file, units_file = comment_setting(stripped, f"line {lineno} of {path.name!r}", fs_file, units_file)
             continue
         rows.append((lineno, split_fields(stripped, layout.delimiter)))
     if not rows:
