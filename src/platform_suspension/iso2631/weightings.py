@@ -373,9 +373,10 @@ def weight(signal, fs: float, name: str, axis: int = -1) -> np.ndarray:
     h = _grid_response(p.name, fs, nfft)
     shape = [1] * x.ndim
     shape[axis] = h.size
-    spectrum = sp_fft.rfft(x, n=nfft, axis=axis)
+    # Rows (a batch of candidates) are transformed in parallel; each row's result is the same.
+    spectrum = sp_fft.rfft(x, n=nfft, axis=axis, workers=-1)
     spectrum *= h.reshape(shape)
-    y = sp_fft.irfft(spectrum, n=nfft, axis=axis, overwrite_x=True)
+    y = sp_fft.irfft(spectrum, n=nfft, axis=axis, overwrite_x=True, workers=-1)
     keep = [slice(None)] * x.ndim
     keep[axis] = slice(0, n)
     return y[tuple(keep)]
