@@ -29,6 +29,7 @@ test-fast: $(STAMP)
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/bench_models.py
+	$(BIN)/python benchmarks/bench_c_rk4.py
 	$(BIN)/python benchmarks/bench_plate.py
 	$(BIN)/python benchmarks/bench_reproduction.py
 	$(BIN)/python benchmarks/bench_loader.py
