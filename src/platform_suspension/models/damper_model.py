@@ -241,9 +241,3 @@ class DamperModel:
         except (TypeError, ValueError):
             raise InputError(f"damper model {self.name!r}: parameters must be numbers, got {seq!r}") from None
         return tuple(numbers + [0.0] * (PARAMETER_VECTOR_SIZE - len(numbers)))
-
-
-def no_internal_laws() -> dict:
-    """Keyword arguments of :class:`DamperModel` for a model without internal states."""
-    return {"prepare": no_preparation, "z_mid": no_internal_state_mid, "z_end": no_internal_state_end,
-            "static_offset": no_static_offset}
