@@ -2,8 +2,9 @@
 
 :func:`simulate` (one design, full histories), :func:`simulate_batch` (many candidates in
 parallel, metrics only), :func:`stroke_response` (a damper driven through an imposed
-stroke). ``forces`` holds the per-damper force and internal-state updates, ``kernels`` the
-integrators, ``reference`` an independent SciPy implementation for tests and benchmarks.
+stroke). ``integrator`` is the one compiled scheme every platform runs on (``unit_kernels``:
+the 1-DOF unit, ``plate_kernels``: the 3-DOF plate), ``laws`` how it calls the damper models,
+``reference`` an independent SciPy implementation for tests and benchmarks.
 """
 
 from .engine import INTEGRATION_RATE, default_substeps, simulate, simulate_batch, stroke_response

@@ -1,17 +1,19 @@
 """Keep numba's on-disk cache of compiled kernels consistent with the modules they inline.
 
 numba keys the cache of a function on the source file that defines it only. A kernel that
-inlines compiled helpers of another file (the plate kernels use the unit scheme's helpers in
-``kernels.py``) would, after an edit of that file alone, load code compiled from the old
-helpers. :func:`flush_if_dependencies_changed` records a digest of the dependency files next
-to each kernel's cache and flushes that cache when the digest changes. The damper models'
-laws are not inlined: the kernels call them as function values, and each law's own cache
-follows its own file.
+inlines compiled code of other files (the platforms' kernels inline the integrator, its
+helpers and the damper models' laws) would, after an edit of one of those files alone, load
+code compiled from the old version. :func:`refresh_if_dependencies_changed`, called by a kernel
+module before it defines its kernels (those with explicit signatures are compiled, or loaded
+from the cache, as they are defined), records a digest of the dependency files and, when it
+changes, renews the module file's modification time: numba then finds its cache stale and
+compiles afresh.
 """
 
 from __future__ import annotations
 
 import hashlib
+import os
 from pathlib import Path
 
 from .._io import write_text_atomic
@@ -24,40 +26,40 @@ def _digest(paths) -> str:
     return h.hexdigest()
 
 
-def flush_if_dependencies_changed(dispatchers, dependencies) -> None:
-    """Flush the on-disk cache of each dispatcher whose dependency files changed.
+def _stamp_path(module_file: str) -> Path:
+    from numba.core import config
+
+    here = Path(module_file).resolve()
+    folder = Path(config.CACHE_DIR) if config.CACHE_DIR else here.parent / "__pycache__"
+    tag = hashlib.sha1(str(here).encode()).hexdigest()[:12]
+    return folder / f"{here.stem}-{tag}.dependencies"
+
+
+def refresh_if_dependencies_changed(module_file: str, dependencies) -> None:
+    """Make numba recompile a module's kernels when a file they inline changed.
 
     Parameters
     ----------
-    dispatchers : iterable of numba dispatchers
-        Functions compiled with ``cache=True``.
+    module_file : path
+        The kernel module (``__file__``).
     dependencies : iterable of path
-        Source files whose code the dispatchers inline (beyond their own file, which numba
+        Source files whose code its kernels inline (beyond their own file, which numba
         tracks itself).
 
     Notes
     -----
-    Called at import, before any of the dispatchers is used. Any failure (no cache, read-only
-    cache folder, a numba without the cache attribute) leaves numba's own behaviour.
+    Any failure (a read-only install, no cache folder) leaves numba's own behaviour.
     """
     try:
         digest = _digest(dependencies)
-    except OSError:
+        stamp = _stamp_path(module_file)
+        if stamp.is_file() and stamp.read_text(encoding="ascii") == digest:
+            return
+        os.utime(module_file)  # a new source stamp: numba's index of this file is stale
+        stamp.parent.mkdir(parents=True, exist_ok=True)
+        write_text_atomic(stamp, digest)
+    except (OSError, ValueError):
         return
-    for dispatcher in dispatchers:
-        cache = getattr(dispatcher, "_cache", None)
-        path = getattr(cache, "cache_path", None)
-        if cache is None or path is None or not hasattr(cache, "flush"):
-            continue
-        stamp = Path(path) / f"{dispatcher.py_func.__module__}.{dispatcher.py_func.__qualname__}.deps"
-        try:
-            if stamp.is_file() and stamp.read_text(encoding="ascii") == digest:
-                continue
-            cache.flush()
-            stamp.parent.mkdir(parents=True, exist_ok=True)
-            write_text_atomic(stamp, digest)
-        except (OSError, ValueError):
-            continue
 
 
 def quiet_first_class_functions() -> None:

@@ -4,7 +4,7 @@
 histories; :func:`simulate_batch` runs many candidate designs of one suspension template in
 parallel (numba ``prange`` over the candidates) and returns only the study's metrics, which is
 what an optimiser needs. Both call the same compiled kernel
-(:mod:`~platform_suspension.simulation.kernels`), so a candidate's metrics from the batch are
+(:mod:`~platform_suspension.simulation.unit_kernels`, the unit on the one integrator), so a candidate's metrics from the batch are
 bit-identical to ``simulate(...).metrics()`` of the same design.
 """
 
@@ -19,7 +19,7 @@ import numpy as np
 from ..errors import InputError, SimulationError
 from ..models import SPRINGS_PER_UNIT, DamperModel
 from ..models.suspensions import CommandRangeWarning
-from . import kernels
+from . import kernels, unit_kernels
 from .compiled_cache import call_kernel
 from .results import BatchMetrics, SimulationResult, StrokeResponse
 
@@ -201,7 +201,7 @@ def simulate(suspension, mass, base, duration=None, *, start=0.0, substeps=None)
 
     Integrates the unit's equation of motion (Eq. 1-2, 3-7, 8-15 or 16-26 depending on the
     model) from its static equilibrium, driven by the base displacement and velocity, with the
-    compiled fixed-step scheme of :mod:`~platform_suspension.simulation.kernels`.
+    compiled fixed-step scheme of :mod:`~platform_suspension.simulation.integrator`.
 
     Parameters
     ----------
@@ -242,10 +242,10 @@ def simulate(suspension, mass, base, duration=None, *, start=0.0, substeps=None)
     substeps = _substeps(substeps, suspension, mass, fs)
     q = _design_vector(suspension, mass)
     n = u.size
-    hist = np.empty((kernels.OUT_ROWS, n))
+    hist = np.empty((unit_kernels.OUT_ROWS, n))
     acc = np.empty(n)
     status, index, _ = call_kernel(
-        kernels.integrate_unit, laws, switching, command_is_level, q, p, u, ud, fs, substeps, _delay_steps(suspension, fs, substeps),
+        unit_kernels.integrate_unit, laws, switching, command_is_level, q, p, u, ud, fs, substeps, _delay_steps(suspension, fs, substeps),
         _lag(suspension), True, hist, acc
     )
     if status != kernels.STATUS_OK:
@@ -257,13 +257,13 @@ def simulate(suspension, mass, base, duration=None, *, start=0.0, substeps=None)
     time.setflags(write=False)
     return SimulationResult(
         time=time,
-        displacement=hist[kernels.OUT_DISPLACEMENT],
-        velocity=hist[kernels.OUT_VELOCITY],
-        relative_displacement=hist[kernels.OUT_RELATIVE_DISPLACEMENT],
-        relative_velocity=hist[kernels.OUT_RELATIVE_VELOCITY],
-        acceleration=hist[kernels.OUT_ACCELERATION],
-        damper_force=hist[kernels.OUT_FORCE],
-        command=hist[kernels.OUT_COMMAND],
+        displacement=hist[unit_kernels.OUT_DISPLACEMENT],
+        velocity=hist[unit_kernels.OUT_VELOCITY],
+        relative_displacement=hist[unit_kernels.OUT_RELATIVE_DISPLACEMENT],
+        relative_velocity=hist[unit_kernels.OUT_RELATIVE_VELOCITY],
+        acceleration=hist[unit_kernels.OUT_ACCELERATION],
+        damper_force=hist[unit_kernels.OUT_FORCE],
+        command=hist[unit_kernels.OUT_COMMAND],
         base_displacement=base_u,
         fs=fs,
         suspension=suspension,
@@ -405,7 +405,7 @@ def simulate_batch(suspension, designs, mass, base, duration=None, *, start=0.0,
     for i0 in range(0, n_cand, rows):
         i1 = min(n_cand, i0 + rows)
         m = i1 - i0
-        call_kernel(kernels.integrate_batch, laws, switching, command_is_level, q[i0:i1], p, u, ud, fs, substeps, delay_steps, lag,
+        call_kernel(unit_kernels.integrate_batch, laws, switching, command_is_level, q[i0:i1], p, u, ud, fs, substeps, delay_steps, lag,
                                 acc[:m], sum_r2[:m], status[:m], index[:m])
         failed = np.flatnonzero(status[:m] != kernels.STATUS_OK)
         if failed.size:

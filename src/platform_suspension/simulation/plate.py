@@ -1,6 +1,7 @@
 """Simulation of the 3-DOF plate platform: one run and a batch of candidates (the drivers).
 
-The compiled code is in :mod:`.plate_kernels`, the results in :mod:`.plate_results`.
+The plate's mechanics as a platform of the one integrator are in :mod:`.plate_kernels`, the
+results in :mod:`.plate_results`.
 
 The plate (:mod:`~platform_suspension.models.plate`) is a planar rigid body with the
 generalised coordinates ``q = (x_c, y_c, theta)``: centre-of-mass displacement in the cabin's
@@ -15,26 +16,24 @@ point relative to the centre of mass and ``R d_i = (c d_x - s d_y, s d_x + c d_y
 rotated position, an x unit has ``delta = x_c + (R d)_x - d_x - u`` and ``l = -(R d)_y``, a y
 unit ``delta = y_c + (R d)_y - d_y - v`` and ``l = (R d)_x``. The kinematics keep the full
 rotation R(theta) (no small-angle approximation). A spring's force is ``f = k_i delta_i``; a
-damper's is the force of its model (:mod:`~platform_suspension.simulation.forces`, the
-same functions as the 1-DOF units) with its own relative displacement ``delta_i``, relative
+damper's is the force of its model (its :class:`~platform_suspension.models.DamperModel`, the
+same laws as the 1-DOF units) with its own relative displacement ``delta_i``, relative
 velocity ``delta_i'`` and absolute velocity ``a_i . (r_c' + theta' J R d_i)`` of its
 attachment point, which its local skyhook law uses (Eq. 5-7 per damper).
 
-The scheme is that of the 1-DOF units (:mod:`~platform_suspension.simulation.kernels`),
-extended to several dampers: Hermite-interpolated base motion; S sub-steps per sample
-interval; classical RK4 on the mechanical state and the Bouc-Wen internal displacements; the
-stiff hysteretic variables by the units' own second-order updates (the models' ``z_mid`` and
-``z_end`` laws); each damper's switching law evaluated at the start of a sub-step from
-its own point's motion and held, and where a damper's law differs at the end of the sub-step
-the sub-step is redone with each such damper switching at its own crossing (linear
-interpolation of the factor that changed sign); optional command delay (a
-delayed law keeps the fraction of the sub-step at which it switched, and takes effect there,
-as on the unit) and first-order lag. The springs' resultant is computed from the
-layout's spring moments (exact for any layout; the cost does not grow with the springs). With
-the centre of mass at the centre of a symmetric layout the moments cancel exactly, theta
-stays 0 and each direction reproduces the 1-DOF unit (to rounding for passive units; for
-switching laws to far better than the integration error, the plate's sub-steps being also
-split where the other direction switches).
+The scheme is the one integrator's (:mod:`~platform_suspension.simulation.integrator`), the
+same code that integrates the 1-DOF units: Hermite-interpolated base motion; S sub-steps per
+sample interval; classical RK4 on the mechanical state and the Bouc-Wen internal displacements;
+the stiff hysteretic variables by the models' ``z_mid`` and ``z_end`` laws; each damper's
+switching law evaluated at the start of a sub-step from its own point's motion and held, and
+where a damper's law differs at the end of the sub-step the sub-step is redone with each such
+damper switching at its own crossing; optional command delay (a delayed law keeps the fraction
+of the sub-step at which it switched) and first-order lag. The springs' resultant is computed
+from the layout's spring moments (exact for any layout; the cost does not grow with the
+springs). With the centre of mass at the centre of a symmetric layout the moments cancel
+exactly, theta stays 0 and each direction reproduces the 1-DOF unit (to rounding for passive
+units; for switching laws to far better than the integration error, the plate's sub-steps being
+also split where the other direction switches).
 
 *Initial state.* The static equilibrium at rest relative to the base, solved by Newton's
 method on the full nonlinear statics (the Bouc-Wen accumulator preloads ``k1 x0`` are constant

@@ -62,7 +62,11 @@ from ..models.bouc_wen import (
 from ..models.lugre import lugre_force_prepared, lugre_prepare, lugre_vector, lugre_z_update_prepared
 from ..models import bouc_wen as _bouc_wen_module
 from ..models import lugre as _lugre_module
-from .compiled_cache import flush_if_dependencies_changed
+from .compiled_cache import refresh_if_dependencies_changed
+
+# The kernels below inline the Bouc-Wen and LuGre laws of models/: recompile them when those
+# files change (numba tracks only this file).
+refresh_if_dependencies_changed(__file__, [_bouc_wen_module.__file__, _lugre_module.__file__])
 
 _NJIT = dict(cache=True, fastmath=False, nogil=True)
 
@@ -443,12 +447,3 @@ def bouc_wen_preload(parameter_set, force_scale: float = 1.0) -> float:
     """Accumulator force k1 x0 of a Bouc-Wen set at a force-size factor [N] (Spencer et al. 1997)."""
     p = damper_vector(parameter_set, force_scale)
     return float(p[BW_K1] * p[BW_X0])
-
-
-# The kernels above inline the Bouc-Wen and LuGre laws of models/: recompile them when those
-# files change (numba tracks only this file).
-flush_if_dependencies_changed(
-    [obj for obj in list(globals().values())
-     if hasattr(obj, "py_func") and getattr(obj.py_func, "__module__", None) == __name__],
-    [_bouc_wen_module.__file__, _lugre_module.__file__],
-)
