@@ -5,15 +5,14 @@ inlines compiled code of other files (the platforms' kernels inline the integrat
 helpers and the damper models' laws) would, after an edit of one of those files alone, load
 code compiled from the old version. :func:`refresh_if_dependencies_changed`, called by a kernel
 module before it defines its kernels (those with explicit signatures are compiled, or loaded
-from the cache, as they are defined), records a digest of the dependency files and, when it
-changes, renews the module file's modification time: numba then finds its cache stale and
-compiles afresh.
+from the cache, as they are defined), records a digest of the dependency files in numba's
+cache folder of that module and, when it changes, removes the module's cache indexes there:
+numba then compiles afresh (and other cache folders are left as they are).
 """
 
 from __future__ import annotations
 
 import hashlib
-import os
 from pathlib import Path
 
 from .._io import write_text_atomic
@@ -26,13 +25,13 @@ def _digest(paths) -> str:
     return h.hexdigest()
 
 
-def _stamp_path(module_file: str) -> Path:
-    from numba.core import config
+def _cache_folder(module_file: str) -> Path:
+    """numba's cache folder for functions of `module_file` (asked of numba itself)."""
+    from numba.core.caching import FunctionCache
 
-    here = Path(module_file).resolve()
-    folder = Path(config.CACHE_DIR) if config.CACHE_DIR else here.parent / "__pycache__"
-    tag = hashlib.sha1(str(here).encode()).hexdigest()[:12]
-    return folder / f"{here.stem}-{tag}.dependencies"
+    namespace: dict = {}
+    exec(compile("def probe():\n    pass\n", str(module_file), "exec"), namespace)  # noqa: S102
+    return Path(FunctionCache(namespace["probe"])._cache_path)
 
 
 def refresh_if_dependencies_changed(module_file: str, dependencies) -> None:
@@ -48,17 +47,22 @@ def refresh_if_dependencies_changed(module_file: str, dependencies) -> None:
 
     Notes
     -----
-    Any failure (a read-only install, no cache folder) leaves numba's own behaviour.
+    The first time in a cache folder (no digest yet) the module's indexes there are removed
+    too, as nothing tells what they were compiled from. Any failure (a read-only cache, no
+    cache folder) leaves numba's own behaviour.
     """
     try:
         digest = _digest(dependencies)
-        stamp = _stamp_path(module_file)
+        folder = _cache_folder(module_file)
+        stem = Path(module_file).stem
+        stamp = folder / f"{stem}.dependencies"
         if stamp.is_file() and stamp.read_text(encoding="ascii") == digest:
             return
-        os.utime(module_file)  # a new source stamp: numba's index of this file is stale
-        stamp.parent.mkdir(parents=True, exist_ok=True)
+        for index in folder.glob(f"{stem}.*.nbi"):
+            index.unlink()
+        folder.mkdir(parents=True, exist_ok=True)
         write_text_atomic(stamp, digest)
-    except (OSError, ValueError):
+    except (OSError, ValueError, RuntimeError):
         return
 
 
