@@ -326,7 +326,9 @@ def _commands(P, w, target_row, duration):
 
 @njit(**_NJIT)
 def _piece_call(P, laws, params, cc_off, cc_on, s, w, dt, b1, bm, be):
-    """:func:`_piece` as a call (the split sub-steps: one more compiled copy, not one per piece)."""
+    """:func:`_piece` as a call: one compiled copy of the Runge-Kutta step per kernel (every
+    copy inlines the four stages with every built-in model's laws, which is what compiling
+    costs)."""
     return _piece(P, laws, params, cc_off, cc_on, s, w, dt, b1, bm, be)
 
 
@@ -346,9 +348,9 @@ def _advance(P, laws, params, cc_off, cc_on, s, w, h, j, dtau, period, table, bk
         split = split or w[W_SPLIT, i] < 1.0
     if not split:
         _commands(P, w, W_TARGET, h)
-        return _piece(P, laws, params, cc_off, cc_on, s, w, h, interpolate(table_row(table, 2 * j), bk0, bk1),
-                      interpolate(table_row(table, 2 * j + 1), bk0, bk1),
-                      interpolate(table_row(table, 2 * j + 2), bk0, bk1))
+        return _piece_call(P, laws, params, cc_off, cc_on, s, w, h, interpolate(table_row(table, 2 * j), bk0, bk1),
+                           interpolate(table_row(table, 2 * j + 1), bk0, bk1),
+                           interpolate(table_row(table, 2 * j + 2), bk0, bk1))
     tau0 = j * dtau
     frac = 0.0
     while frac < 1.0:

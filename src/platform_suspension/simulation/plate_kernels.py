@@ -132,7 +132,7 @@ def _share(P, g):
 @overload(integrator.platform_level, **_OVERLOAD)
 def _level(P, a):
     if _is_plate(P):
-        return lambda P, a: P.level_x if a == 0 else P.level_y
+        return lambda P, a: (P.level_x, P.level_y)[a]
 
 
 @overload(integrator.platform_geometry, **_OVERLOAD)
