@@ -140,13 +140,13 @@ W_YD1, W_YD2, W_YD3, W_YD4, W_YTMP, W_ZM, W_Z4, W_FORCE = 9, 10, 11, 12, 13, 14,
 W_C1, W_CQ, W_CM, W_CE, W_TARGET, W_TARGET_END, W_ON0, W_LAG = 17, 18, 19, 20, 21, 22, 23, 24
 W_SPLIT, W_TCUR, W_LAG_START, W_Y, W_Z, W_Y_START, W_Z_START, W_DEFLECTION_EQ, W_ZERO = (
     25, 26, 27, 28, 29, 30, 31, 32, 33)
-# Constant rows: the damper's geometry (GEOMETRY_ROWS rows from W_GEOMETRY), its group, whether
-# its law switches, its on level, delay [sub-steps] and lag [s]; then its delay line: the law's
+# Constant rows: the damper's geometry (GEOMETRY_ROWS rows from W_GEOMETRY), whether its law
+# switches, its on level, delay [sub-steps] and lag [s]; then its delay line: the law's
 # value at the start of each sub-step (ring_size rows from W_ROWS), then the fraction of the
 # sub-step at which it switched to the next one's value (ring_size rows; 1: no switch).
 W_GEOMETRY = 34
-W_GROUP, W_SWITCHING, W_LEVEL_ON, W_DELAY, W_LAG_TAU = 38, 39, 40, 41, 42
-W_ROWS = 43
+W_SWITCHING, W_LEVEL_ON, W_DELAY, W_LAG_TAU = 38, 39, 40, 41
+W_ROWS = 42
 
 # Stiff-state update a stage makes: none (z given), the mid-point (z_mid) or the end (z_end).
 Z_GIVEN, Z_MID, Z_END = 0, 1, 2
@@ -591,7 +591,6 @@ def integrate(P, G, laws, params, flags, base, fs, substeps, delay_steps, lag, s
         for r in range(GEOMETRY_ROWS):
             w[W_GEOMETRY + r, i] = G[r, i]
         a = platform_group(P, damper_geometry(w, i))
-        w[W_GROUP, i] = a
         w[W_SWITCHING, i] = 1.0 if flags[a, 0] else 0.0
         w[W_LEVEL_ON, i] = level[a]
         w[W_DELAY, i] = delay_steps[a]
