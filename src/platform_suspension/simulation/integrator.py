@@ -131,22 +131,22 @@ FORCE_LIMIT = 1e15
 #: Rows of a platform's per-damper geometry array (their meaning is the platform's).
 GEOMETRY_ROWS = 4
 
-__all__ = ["DIVERGENCE_LIMIT", "FORCE_LIMIT", "GEOMETRY_ROWS", "STATUS_DIVERGED", "STATUS_OK", "integrate",
-           "platform_class", "rest_equilibrium"]
+__all__ = ["DIVERGENCE_LIMIT", "FORCE_LIMIT", "GEOMETRY_ROWS", "STATUS_DIVERGED", "STATUS_OK", "equilibrium",
+           "integrate", "platform_class", "rest_equilibrium", "scratch_array"]
 
 # Rows of the per-damper scratch array of one run (columns: the dampers).
-W_R, W_RD0, W_RD1, W_RD2, W_RD3, W_RD4, W_VABS, W_VABS0, W_LEVER = 0, 1, 2, 3, 4, 5, 6, 7, 8
-W_YD1, W_YD2, W_YD3, W_YD4, W_YTMP, W_ZM, W_Z4, W_FORCE = 9, 10, 11, 12, 13, 14, 15, 16
-W_C1, W_CQ, W_CM, W_CE, W_TARGET, W_TARGET_END, W_ON0, W_LAG = 17, 18, 19, 20, 21, 22, 23, 24
+W_R, W_RD0, W_RD1, W_RD2, W_RD3, W_RD4, W_VABS0 = 0, 1, 2, 3, 4, 5, 6
+W_YD1, W_YD2, W_YD3, W_YD4, W_YTMP, W_ZM, W_Z4, W_FORCE = 7, 8, 9, 10, 11, 12, 13, 14
+W_C1, W_CQ, W_CM, W_CE, W_TARGET, W_TARGET_END, W_ON0, W_LAG = 15, 16, 17, 18, 19, 20, 21, 22
 W_SPLIT, W_TCUR, W_LAG_START, W_Y, W_Z, W_Y_START, W_Z_START, W_DEFLECTION_EQ, W_ZERO = (
-    25, 26, 27, 28, 29, 30, 31, 32, 33)
+    23, 24, 25, 26, 27, 28, 29, 30, 31)
 # Constant rows: the damper's geometry (GEOMETRY_ROWS rows from W_GEOMETRY), whether its law
 # switches, its on level, delay [sub-steps] and lag [s]; then its delay line: the law's
 # value at the start of each sub-step (ring_size rows from W_ROWS), then the fraction of the
 # sub-step at which it switched to the next one's value (ring_size rows; 1: no switch).
-W_GEOMETRY = 34
-W_SWITCHING, W_LEVEL_ON, W_DELAY, W_LAG_TAU = 38, 39, 40, 41
-W_ROWS = 42
+W_GEOMETRY = 32
+W_SWITCHING, W_LEVEL_ON, W_DELAY, W_LAG_TAU = 36, 37, 38, 39
+W_ROWS = 40
 
 # Stiff-state update a stage makes: none (z given), the mid-point (z_mid) or the end (z_end).
 Z_GIVEN, Z_MID, Z_END = 0, 1, 2
@@ -219,8 +219,8 @@ def _stage(P, laws, params, cc_off, cc_on, s, b, w, cmd_row, rd_row, y_row, z_ro
     cmd_row and y from y_row; z from z_row, or (z_update) its mid-point value into W_ZM from
     W_Z (commands W_CQ and cmd_row = W_CM; mean relative velocity of W_RD1 and this stage's)
     or its end value into W_Z4 (commands cmd_row = W_CE and W_CM; mean of W_RD2 and W_RD3).
-    With `record` also its deflection (W_R), absolute velocity (W_VABS) and force times its
-    share (W_FORCE). Returns the state derivative.
+    With `record` also its deflection (W_R) and force times its share (W_FORCE). Returns the
+    state derivative.
     """
     geo = platform_geometry(P, s)
     load = zeros_half(s)
@@ -248,7 +248,6 @@ def _stage(P, laws, params, cc_off, cc_on, s, b, w, cmd_row, rd_row, y_row, z_ro
         w[yd_row, i] = yd
         if record:
             w[W_R, i] = r
-            w[W_VABS, i] = vabs
             w[W_FORCE, i] = f
         load = add(load, platform_damper_load(P, g, f, lever))
     return platform_derivative(P, s, b, geo, load)
@@ -436,6 +435,28 @@ def rest_equilibrium(P, laws, params, cc_off, w, rest_base, q0):
     return from_array(q, q0)
 
 
+@njit(**_NJIT)
+def scratch_array(G, ring_size):
+    """One scratch array for every per-damper value of a run (the compiled helpers then pass
+    one array), with the dampers' geometry `G` in its rows and room for delay lines of
+    `ring_size` sub-steps."""
+    w = np.zeros((W_ROWS + 2 * ring_size, G.shape[1]))
+    for i in range(G.shape[1]):
+        for r in range(GEOMETRY_ROWS):
+            w[W_GEOMETRY + r, i] = G[r, i]
+    return w
+
+
+@njit(**_NJIT)
+def equilibrium(P, G, laws, params, rest_base):
+    """A platform's static equilibrium (its ``platform_equilibrium``) as a run starts from it.
+
+    ``rest_base``: a base point at rest (zeros). Returns the relative coordinates.
+    """
+    cc_off, _ = prepared_groups(laws, params, np.zeros(len(laws)))
+    return platform_equilibrium(P, laws, params, cc_off, scratch_array(G, 0), rest_base)
+
+
 @njit(inline="always", **_NJIT)
 def _switch_laws(P, w, ring_size, step):
     """Each damper's law at the start of a sub-step (rows W_RD0, W_VABS0), through its delay
@@ -585,11 +606,8 @@ def integrate(P, G, laws, params, flags, base, fs, substeps, delay_steps, lag, s
         switching = switching or flags[a, 0]
         ring_size = max(ring_size, delay_steps[a] + 2)
     cc_off, cc_on = prepared_groups(laws, params, level)
-    # One scratch array for every per-damper value (the compiled helpers then pass one array).
-    w = np.zeros((W_ROWS + 2 * ring_size, nd))
+    w = scratch_array(G, ring_size)
     for i in range(nd):
-        for r in range(GEOMETRY_ROWS):
-            w[W_GEOMETRY + r, i] = G[r, i]
         a = platform_group(P, damper_geometry(w, i))
         w[W_SWITCHING, i] = 1.0 if flags[a, 0] else 0.0
         w[W_LEVEL_ON, i] = level[a]

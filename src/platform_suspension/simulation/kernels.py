@@ -55,12 +55,13 @@ _IVEC = nt.int64[::1]
 CODE = nt.int64
 
 
-def _both(make):
+def both_forms(make):
+    """The signatures ``make(L)`` of a kernel for the laws as a built-in code and as function values."""
     return [make(CODE), make(LAWS)]
 
 
-STATIC_OFFSET_KERNEL = _both(lambda L: nt.float64(L, DESIGN, PARAMETERS))
-IMPOSED_STROKE = _both(lambda L: nt.Tuple((_VEC, _VEC))(L, PARAMETERS, nt.float64, _VEC, _VEC, nt.float64, nt.int64))
+STATIC_OFFSET_KERNEL = both_forms(lambda L: nt.float64(L, DESIGN, PARAMETERS))
+IMPOSED_STROKE = both_forms(lambda L: nt.Tuple((_VEC, _VEC))(L, PARAMETERS, nt.float64, _VEC, _VEC, nt.float64, nt.int64))
 
 # Design vector q of one candidate.
 Q_MASS, Q_STIFFNESS, Q_LEVEL, Q_DAMPERS = 0, 1, 2, 3

@@ -26,10 +26,10 @@ from . import laws as laws_module
 from . import tuples
 from .compiled_cache import refresh_if_dependencies_changed
 from .integrator import (
-    DIVERGENCE_LIMIT, GEOMETRY_ROWS, STATUS_OK, W_C1, W_DEFLECTION_EQ, W_FORCE, W_R, W_RD0, W_VABS0, integrate,
-    platform_class, rest_equilibrium,
+    DIVERGENCE_LIMIT, GEOMETRY_ROWS, STATUS_OK, W_C1, W_DEFLECTION_EQ, W_FORCE, W_R, W_RD0, W_VABS0, equilibrium,
+    integrate, platform_class, rest_equilibrium,
 )
-from .kernels import CODE, LAWS
+from .kernels import both_forms
 from .plate_layout import (
     D_K, D_LEVEL, OUT_ALPHA, OUT_COM_X, OUT_COM_Y, OUT_FIXED, OUT_OMEGA, OUT_SEAT_ACC_X, OUT_SEAT_ACC_Y,
     OUT_SEAT_X, OUT_SEAT_Y, OUT_THETA, P_ABSOLUTE_VELOCITY, P_COMMAND, P_DEFLECTION, P_FORCE,
@@ -303,15 +303,14 @@ def _store_mean(P, k, mean, s_sample, acc, hist, store):
 _VEC, _MAT, _IVEC = nt.float64[::1], nt.float64[:, ::1], nt.int64[::1]
 _PAIR_PARAMS = nt.UniTuple(PARAMETERS, 2)
 _FLAGS = nt.boolean[:, ::1]
-_FORMS = (CODE, LAWS)  # the laws as built-in codes, or as function values (kernels.py)
-STATIC_EQUILIBRIUM = [_VEC(nt.UniTuple(L, 2), _VEC, nt.float64, nt.float64, _PAIR_PARAMS, _MAT, _IVEC, _MAT, _VEC)
-                      for L in _FORMS]
-INTEGRATE_PLATE = [nt.Tuple((nt.int64, nt.int64))(
+STATIC_EQUILIBRIUM = both_forms(lambda L: _VEC(nt.UniTuple(L, 2), _VEC, nt.float64, nt.float64, _PAIR_PARAMS, _MAT,
+                                                  _IVEC, _MAT, _VEC))
+INTEGRATE_PLATE = both_forms(lambda L: nt.Tuple((nt.int64, nt.int64))(
     nt.UniTuple(L, 2), _FLAGS, _VEC, nt.float64, nt.float64, _PAIR_PARAMS, _MAT, _IVEC, _MAT, _VEC, _VEC, _MAT,
-    nt.float64, nt.int64, _IVEC, _VEC, nt.boolean, _MAT, _MAT, _VEC) for L in _FORMS]
-INTEGRATE_PLATE_BATCH = [nt.none(
+    nt.float64, nt.int64, _IVEC, _VEC, nt.boolean, _MAT, _MAT, _VEC))
+INTEGRATE_PLATE_BATCH = both_forms(lambda L: nt.none(
     L, L, _FLAGS, _MAT, nt.float64, nt.float64, PARAMETERS, PARAMETERS, _MAT, _IVEC, _MAT, _VEC, _VEC, _MAT,
-    nt.float64, nt.int64, _IVEC, _VEC, nt.float64[:, :, ::1], _MAT, _IVEC, _IVEC) for L in _FORMS]
+    nt.float64, nt.int64, _IVEC, _VEC, nt.float64[:, :, ::1], _MAT, _IVEC, _IVEC))
 
 
 @njit(STATIC_EQUILIBRIUM, **_NJIT)
@@ -319,21 +318,15 @@ def static_equilibrium(models, design, mass, inertia, params, spring_moments, dm
     """Static equilibrium ``(x_c - u, y_c - v, theta)`` of the plate at rest relative to its base.
 
     Springs and the Bouc-Wen accumulators ``k1 (delta - x0)`` are the only static forces;
-    :func:`~.integrator.rest_equilibrium` solves the statics (what a run starts from).
+    :func:`~.integrator.equilibrium` solves the statics as a run starts from them.
 
     Returns
     -------
     numpy.ndarray, shape (3,)
         [m, m, rad].
     """
-    P = plate_platform(design, mass, inertia, spring_moments, np.zeros(2))
-    geometry = plate_geometry(dm_axis, dm_d, dm_share)
-    cc_off = (kernels_module.prepare(models[0], params[0], 0.0), kernels_module.prepare(models[1], params[1], 0.0))
-    w = np.zeros((integrator.W_ROWS, dm_axis.shape[0]))
-    for i in range(dm_axis.shape[0]):
-        for r in range(GEOMETRY_ROWS):
-            w[integrator.W_GEOMETRY + r, i] = geometry[r, i]
-    eq = rest_equilibrium(P, models, params, cc_off, w, (0.0, 0.0, 0.0, 0.0), (0.0, 0.0, 0.0))
+    eq = equilibrium(plate_platform(design, mass, inertia, spring_moments, np.zeros(2)),
+                     plate_geometry(dm_axis, dm_d, dm_share), models, params, (0.0, 0.0, 0.0, 0.0))
     return np.array([eq[0], eq[1], eq[2]])
 
 

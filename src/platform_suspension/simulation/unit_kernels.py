@@ -37,7 +37,7 @@ from . import laws as laws_module
 from . import tuples
 from .compiled_cache import refresh_if_dependencies_changed
 from .integrator import DIVERGENCE_LIMIT, GEOMETRY_ROWS, W_C1, W_FORCE, W_R, W_RD0, integrate, platform_class
-from .kernels import CODE, DESIGN, LAWS, Q_DAMPERS, Q_LEVEL, Q_MASS, Q_STIFFNESS
+from .kernels import DESIGN, Q_DAMPERS, Q_LEVEL, Q_MASS, Q_STIFFNESS, both_forms
 from .laws import law_static_offset
 from ..models.damper_model import PARAMETERS
 
@@ -188,14 +188,10 @@ _MAT = nt.float64[:, ::1]
 _IVEC = nt.int64[::1]
 
 
-def _both(make):
-    return [make(CODE), make(LAWS)]
-
-
-INTEGRATE_UNIT = _both(lambda L: nt.Tuple((nt.int64, nt.int64, nt.float64))(
+INTEGRATE_UNIT = both_forms(lambda L: nt.Tuple((nt.int64, nt.int64, nt.float64))(
     L, nt.boolean, nt.boolean, DESIGN, PARAMETERS, _VEC, _VEC, nt.float64, nt.int64, nt.int64, nt.float64,
     nt.boolean, _MAT, _VEC))
-INTEGRATE_BATCH = _both(lambda L: nt.none(L, nt.boolean, nt.boolean, _MAT, PARAMETERS, _VEC, _VEC, nt.float64,
+INTEGRATE_BATCH = both_forms(lambda L: nt.none(L, nt.boolean, nt.boolean, _MAT, PARAMETERS, _VEC, _VEC, nt.float64,
                                           nt.int64, nt.int64, nt.float64, _MAT, _VEC, _IVEC, _IVEC))
 
 
