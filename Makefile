@@ -7,7 +7,7 @@ OUT    ?= outputs
 # numba's compiled kernels are cached here so later runs start warm.
 export NUMBA_CACHE_DIR := $(CURDIR)/.numba_cache
 
-.PHONY: demo test test-fast bench install clean
+.PHONY: demo test test-fast bench install kernels clean
 
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
@@ -17,14 +17,19 @@ $(STAMP): pyproject.toml
 
 install: $(STAMP)
 
-demo: $(STAMP)
+# The compiled kernels, the platforms compiled in parallel processes on a fresh machine
+# (minutes); with a warm cache this only loads them.
+kernels: $(STAMP)
+	$(BIN)/python -m platform_suspension.simulation.precompile
+
+demo: kernels
 	$(BIN)/platform-suspension reproduce --out $(OUT)
 
-test: $(STAMP)
+test: kernels
 	$(BIN)/python -m pytest -q
 
 # Without the recalibration tests (marked slow).
-test-fast: $(STAMP)
+test-fast: kernels
 	$(BIN)/python -m pytest -q -m "not slow"
 
 bench: $(STAMP)

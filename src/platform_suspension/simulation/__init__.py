@@ -5,10 +5,23 @@ parallel, metrics only), :func:`stroke_response` (a damper driven through an imp
 stroke). ``integrator`` is the one compiled scheme every platform runs on (``unit_kernels``:
 the 1-DOF unit, ``plate_kernels``: the 3-DOF plate), ``laws`` how it calls the damper models,
 ``reference`` an independent SciPy implementation for tests and benchmarks.
+
+The engine and its compiled kernels load on first use of its names, so that a process can
+load one platform's kernels alone (:mod:`.precompile` compiles the platforms in parallel).
 """
 
-from .engine import INTEGRATION_RATE, default_substeps, simulate, simulate_batch, stroke_response
 from .results import BatchMetrics, SimulationMetrics, SimulationResult, StrokeResponse
+
+_ENGINE_NAMES = ("INTEGRATION_RATE", "default_substeps", "simulate", "simulate_batch", "stroke_response")
+
+
+def __getattr__(name):
+    if name in _ENGINE_NAMES:
+        from . import engine
+
+        return getattr(engine, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
 
 __all__ = [
     "BatchMetrics",

@@ -54,40 +54,9 @@ within the interval.
 *Divergence.* A run stops with STATUS_DIVERGED at the first sample where a force is not finite
 and below 1e15 N or the platform's own check fails (``platform_sample``).
 
-How a platform plugs in
------------------------
-A platform is a :class:`typing.NamedTuple` class of floats (its masses, spring layout and
-the candidate's design), per-damper geometry ``G`` (an array of GEOMETRY_ROWS rows, one column
-per damper, its meaning the platform's), and numba overloads of the hooks below, dispatched on
-that class (``platform_class(P) is MyPlatform``); :mod:`.unit_kernels` and :mod:`.plate_kernels`
-are the two of the package. States, base points and derivatives are tuples (see
-:mod:`.tuples`): the state holds the N coordinates then their velocities, a base point the C
-channels' displacements then velocities. The hooks:
-
-``platform_dampers(P, w)``
-    The number of dampers (a constant where the platform has a fixed number, so that the
-    loops over them unroll; else the columns of the scratch array `w`).
-``platform_group(P, g)``, ``platform_share(P, g)``, ``platform_level(P, a)``
-    The model group of the damper of geometry g, the factor of its model's force; group a's
-    design level.
-``platform_geometry(P, s) -> geo``
-    What every damper's kinematics and the accelerations share at state s (e.g. cos, sin).
-``platform_damper_kinematics(P, g, s, b, geo) -> (deflection, relative velocity, absolute velocity, lever)``
-    Of one damper, at state s and base point b; ``lever`` is what the platform needs to turn
-    its force into generalised forces.
-``platform_damper_load(P, g, force, lever) -> tuple``
-    The damper's generalised force ``F d delta / dq`` (N values; summed by the integrator).
-``platform_derivative(P, s, b, geo, load) -> tuple``
-    The state derivative (velocities, then accelerations from the springs and ``-load``).
-``platform_equilibrium(P, laws, params, cc_off, w, rest_base) -> eq``, ``platform_reference(P, eq, base)``
-    Static equilibrium coordinates relative to the base (:func:`rest_equilibrium` solves it
-    for any platform); what the outputs need of it.
-``platform_initial_state(P, eq, b0)``, ``platform_base_sample(P, base, k)``
-    The state at rest on the base at the first sample; the base channels at sample k.
-``platform_sample(P, k, s, b, eq, ref, w, sums, hist, store) -> bool``
-    Sample k's outputs and sums of squares; False when the motion diverged.
-``platform_measured(P, s)``, ``platform_store_mean(P, k, mean, s_sample, acc, hist, store)``
-    The measured velocities; store their interval-mean derivatives.
+How a platform plugs in: :mod:`.hooks` (a NamedTuple class of its data, its dampers' geometry,
+numba overloads of the hooks there); :mod:`.unit_kernels` and :mod:`.plate_kernels` are the two
+of the package.
 
 References
 ----------
@@ -109,8 +78,13 @@ from numba.core.errors import TypingError
 from numba.extending import overload
 
 from .kernels import (
-    DIVERGENCE_LIMIT, STATUS_DIVERGED, STATUS_OK, crossing_fraction, hermite_coefficients, hermite_tables,
+    DIVERGENCE_LIMIT, STATUS_DIVERGED, STATUS_OK, borrowed, crossing_fraction, hermite_coefficients, hermite_tables,
     lagged_command, prepare, select,
+)
+from .hooks import (
+    platform_base_sample, platform_class, platform_damper_kinematics, platform_damper_load, platform_dampers,
+    platform_derivative, platform_equilibrium, platform_geometry, platform_group, platform_initial_state,
+    platform_level, platform_measured, platform_reference, platform_sample, platform_share, platform_store_mean,
 )
 from .laws import law_force, law_z_end, law_z_mid
 from .tuples import (
@@ -132,7 +106,7 @@ FORCE_LIMIT = 1e15
 GEOMETRY_ROWS = 4
 
 __all__ = ["DIVERGENCE_LIMIT", "FORCE_LIMIT", "GEOMETRY_ROWS", "STATUS_DIVERGED", "STATUS_OK", "equilibrium",
-           "integrate", "platform_class", "rest_equilibrium", "scratch_array"]
+           "integrate", "rest_equilibrium", "scratch_array"]
 
 # Rows of the per-damper scratch array of one run (columns: the dampers).
 W_R, W_RD0, W_RD1, W_RD2, W_RD3, W_RD4, W_VABS0 = 0, 1, 2, 3, 4, 5, 6
@@ -150,38 +124,6 @@ W_ROWS = 40
 
 # Stiff-state update a stage makes: none (z given), the mid-point (z_mid) or the end (z_end).
 Z_GIVEN, Z_MID, Z_END = 0, 1, 2
-
-
-# --------------------------------------------------------------------------- the platform hooks
-
-def platform_class(P):
-    """The NamedTuple class of a platform's data (for the hooks' dispatch at typing time)."""
-    return getattr(P, "instance_class", None)
-
-
-def _hook(name):
-    def stub(*args):
-        raise NotImplementedError(f"{name} is a compiled platform hook; call it from compiled code")
-    stub.__name__ = name
-    stub.__qualname__ = name
-    return stub
-
-
-platform_group = _hook("platform_group")
-platform_share = _hook("platform_share")
-platform_level = _hook("platform_level")
-platform_dampers = _hook("platform_dampers")
-platform_geometry = _hook("platform_geometry")
-platform_damper_kinematics = _hook("platform_damper_kinematics")
-platform_damper_load = _hook("platform_damper_load")
-platform_derivative = _hook("platform_derivative")
-platform_equilibrium = _hook("platform_equilibrium")
-platform_reference = _hook("platform_reference")
-platform_initial_state = _hook("platform_initial_state")
-platform_base_sample = _hook("platform_base_sample")
-platform_sample = _hook("platform_sample")
-platform_measured = _hook("platform_measured")
-platform_store_mean = _hook("platform_store_mean")
 
 
 def prepared_groups(laws, params, levels):
@@ -325,10 +267,26 @@ def _commands(P, w, target_row, duration):
 
 @njit(**_NJIT)
 def _piece_call(P, laws, params, cc_off, cc_on, s, w, dt, b1, bm, be):
-    """:func:`_piece` as a call: one compiled copy of the Runge-Kutta step per kernel (every
-    copy inlines the four stages with every built-in model's laws, which is what compiling
-    costs)."""
+    """:func:`_piece` as a call (one compiled copy of the Runge-Kutta step)."""
     return _piece(P, laws, params, cc_off, cc_on, s, w, dt, b1, bm, be)
+
+
+def rk4_step(P, laws, params, cc_off, cc_on, s, w, dt, b1, bm, be):
+    """:func:`_piece`, inlined where the platform's class says ``INLINE_STEP = True``, else
+    called: inlined, a small platform's step saves the call (a third of the unit's sub-step);
+    a large one's (the plate's) would cost a much longer compile for a few per cent."""
+
+
+@overload(rk4_step, inline="always", **_OVERLOAD)
+def _rk4_step(P, laws, params, cc_off, cc_on, s, w, dt, b1, bm, be):
+    if getattr(platform_class(P), "INLINE_STEP", False):
+        def inlined(P, laws, params, cc_off, cc_on, s, w, dt, b1, bm, be):
+            return _piece(P, laws, params, cc_off, cc_on, s, w, dt, b1, bm, be)
+        return inlined
+
+    def called(P, laws, params, cc_off, cc_on, s, w, dt, b1, bm, be):
+        return _piece_call(P, laws, params, cc_off, cc_on, s, w, dt, b1, bm, be)
+    return called
 
 
 @njit(inline="always", **_NJIT)
@@ -339,33 +297,38 @@ def _advance(P, laws, params, cc_off, cc_on, s, w, h, j, dtau, period, table, bk
     changes from W_TARGET to W_TARGET_END (1: no change); each damper switches at its own
     crossing, the pieces run between consecutive crossings, with the base interpolated at
     their ends (``bk0``, ``bk1``: the channels at the samples before and after; at the
-    sub-step's nodes from the Hermite table).
+    sub-step's nodes from the Hermite table). One call site of the RK4 step (an inlined
+    step is compiled once).
     """
     nd = platform_dampers(P, w)
     split = False
     for i in range(nd):
         split = split or w[W_SPLIT, i] < 1.0
-    if not split:
-        _commands(P, w, W_TARGET, h)
-        return _piece_call(P, laws, params, cc_off, cc_on, s, w, h, interpolate(table_row(table, 2 * j), bk0, bk1),
-                           interpolate(table_row(table, 2 * j + 1), bk0, bk1),
-                           interpolate(table_row(table, 2 * j + 2), bk0, bk1))
     tau0 = j * dtau
     frac = 0.0
     while frac < 1.0:
-        nxt = 1.0
-        for i in range(nd):
-            if frac < w[W_SPLIT, i] < nxt:
-                nxt = w[W_SPLIT, i]
-        for i in range(nd):
-            w[W_TCUR, i] = w[W_TARGET_END, i] if w[W_SPLIT, i] <= frac else w[W_TARGET, i]
-        d = nxt * h - frac * h
+        if split:
+            nxt = 1.0
+            for i in range(nd):
+                if frac < w[W_SPLIT, i] < nxt:
+                    nxt = w[W_SPLIT, i]
+            for i in range(nd):
+                w[W_TCUR, i] = w[W_TARGET_END, i] if w[W_SPLIT, i] <= frac else w[W_TARGET, i]
+            d = nxt * h - frac * h
+            target_row = W_TCUR
+            b1 = interpolate(hermite_coefficients(tau0 + frac * dtau, period), bk0, bk1)
+            bm = interpolate(hermite_coefficients(tau0 + 0.5 * (frac + nxt) * dtau, period), bk0, bk1)
+            be = interpolate(hermite_coefficients(tau0 + nxt * dtau, period), bk0, bk1)
+        else:
+            nxt = 1.0
+            d = h
+            target_row = W_TARGET
+            b1 = interpolate(table_row(table, 2 * j), bk0, bk1)
+            bm = interpolate(table_row(table, 2 * j + 1), bk0, bk1)
+            be = interpolate(table_row(table, 2 * j + 2), bk0, bk1)
         if d > 0.0:
-            _commands(P, w, W_TCUR, d)
-            s = _piece_call(P, laws, params, cc_off, cc_on, s, w, d,
-                            interpolate(hermite_coefficients(tau0 + frac * dtau, period), bk0, bk1),
-                            interpolate(hermite_coefficients(tau0 + 0.5 * (frac + nxt) * dtau, period), bk0, bk1),
-                            interpolate(hermite_coefficients(tau0 + nxt * dtau, period), bk0, bk1))
+            _commands(P, w, target_row, d)
+            s = rk4_step(P, laws, params, cc_off, cc_on, s, w, d, b1, bm, be)
         frac = nxt
     return s
 
@@ -591,22 +554,41 @@ def integrate(P, G, laws, params, flags, base, fs, substeps, delay_steps, lag, s
     index : int
         Sample at which the run diverged (n when it did not).
     """
+    ring_size = 2
+    for a in range(flags.shape[0]):
+        ring_size = max(ring_size, delay_steps[a] + 2)
+    # The run's own arrays live here, for the whole run; the loop works on borrowed views.
+    return _integrate(P, laws, params, flags, base, fs, substeps, delay_steps, lag, store, hist, acc, sums,
+                      scratch_array(G, ring_size), hermite_tables(fs, substeps))
+
+
+@njit(**_NJIT)
+def _integrate(P, laws, params, flags, base, fs, substeps, delay_steps, lag, store, hist, acc, sums, w_owner,
+               table_owner):
+    """:func:`integrate` with its scratch array and Hermite table, on borrowed views of every
+    array: the caller holds the arrays for the whole call."""
+    w = borrowed(w_owner)
+    table = borrowed(table_owner)
+    base = borrowed(base)
+    hist = borrowed(hist)
+    acc = borrowed(acc)
+    sums = borrowed(sums)
+    flags = borrowed(flags)
+    delay_steps = borrowed(delay_steps)
+    lag = borrowed(lag)
     n = base.shape[1]
-    nd = G.shape[1]
+    nd = w.shape[1]
     period = 1.0 / fs
     h = period / substeps
     dtau = 1.0 / substeps
-    table = hermite_tables(fs, substeps)
     groups = flags.shape[0]
+    ring_size = (w.shape[0] - W_ROWS) // 2
     level = np.empty(groups)
     switching = False
-    ring_size = 2
     for a in range(groups):
         level[a] = platform_level(P, a) if flags[a, 1] else 1.0
         switching = switching or flags[a, 0]
-        ring_size = max(ring_size, delay_steps[a] + 2)
     cc_off, cc_on = prepared_groups(laws, params, level)
-    w = scratch_array(G, ring_size)
     for i in range(nd):
         a = platform_group(P, damper_geometry(w, i))
         w[W_SWITCHING, i] = 1.0 if flags[a, 0] else 0.0

@@ -21,6 +21,8 @@ import math
 import numpy as np
 from numba import njit
 from numba import types as nt
+from numba.core import cgutils
+from numba.extending import intrinsic
 
 from ..models.damper_model import (
     FORCE_SIGNATURE,
@@ -88,6 +90,27 @@ def hermite_coefficients(tau, period):
     return ((2.0 * t3 - 3.0 * t2 + 1.0), (t3 - 2.0 * t2 + tau) * period, (-2.0 * t3 + 3.0 * t2), (t3 - t2) * period,
             (6.0 * t2 - 6.0 * tau) / period, (3.0 * t2 - 4.0 * tau + 1.0), (-6.0 * t2 + 6.0 * tau) / period,
             (3.0 * t2 - 2.0 * tau))
+
+
+@intrinsic
+def borrowed(typingctx, array):
+    """The same array without its memory-manager reference (compiled code only).
+
+    numba updates an array's reference count atomically wherever it passes into a helper
+    whose body branches (inlined or not) and its pruning cannot pair the updates; in the
+    integrator's sub-step loop that cost a third of the time. A borrowed view's updates are
+    no-ops. The caller keeps the owner alive while the view is used.
+    """
+
+    def codegen(context, builder, signature, args):
+        source = context.make_array(signature.args[0])(context, builder, args[0])
+        view = context.make_array(signature.return_type)(context, builder)
+        for name in ("nitems", "itemsize", "data", "shape", "strides", "parent"):
+            setattr(view, name, getattr(source, name))
+        view.meminfo = cgutils.get_null_value(view.meminfo.type)
+        return view._getvalue()
+
+    return array(array), codegen
 
 
 @njit(**_NJIT)

@@ -20,14 +20,15 @@ from numba import types as nt
 from numba.extending import overload
 
 from ..models.damper_model import PARAMETERS
-from . import integrator
+from . import hooks, integrator
 from . import kernels as kernels_module
 from . import laws as laws_module
 from . import tuples
 from .compiled_cache import refresh_if_dependencies_changed
+from .hooks import platform_class
 from .integrator import (
     DIVERGENCE_LIMIT, GEOMETRY_ROWS, STATUS_OK, W_C1, W_DEFLECTION_EQ, W_FORCE, W_R, W_RD0, W_VABS0, equilibrium,
-    integrate, platform_class, rest_equilibrium,
+    integrate, rest_equilibrium,
 )
 from .kernels import both_forms
 from .plate_layout import (
@@ -38,7 +39,8 @@ from .plate_layout import (
 
 # The kernels below inline the integrator, its helpers and the models' laws: recompile them when
 # any of those files changes (numba tracks only this file); before they are compiled.
-refresh_if_dependencies_changed(__file__, [integrator.__file__, tuples.__file__, kernels_module.__file__]
+refresh_if_dependencies_changed(__file__, [integrator.__file__, hooks.__file__, tuples.__file__,
+                                 kernels_module.__file__]
                                 + laws_module.model_files())
 
 # Spring moments of one axis: sums over its springs of share, share d_x, share d_y,
@@ -111,37 +113,37 @@ def plate_geometry(dm_axis, dm_d, dm_share):
 
 # --------------------------------------------------------------------------- the hooks
 
-@overload(integrator.platform_dampers, **_OVERLOAD)
+@overload(hooks.platform_dampers, **_OVERLOAD)
 def _dampers(P, w):
     if _is_plate(P):
         return lambda P, w: w.shape[1]
 
 
-@overload(integrator.platform_group, **_OVERLOAD)
+@overload(hooks.platform_group, **_OVERLOAD)
 def _group(P, g):
     if _is_plate(P):
         return lambda P, g: int(g[G_AXIS])
 
 
-@overload(integrator.platform_share, **_OVERLOAD)
+@overload(hooks.platform_share, **_OVERLOAD)
 def _share(P, g):
     if _is_plate(P):
         return lambda P, g: g[G_SHARE]
 
 
-@overload(integrator.platform_level, **_OVERLOAD)
+@overload(hooks.platform_level, **_OVERLOAD)
 def _level(P, a):
     if _is_plate(P):
         return lambda P, a: (P.level_x, P.level_y)[a]
 
 
-@overload(integrator.platform_geometry, **_OVERLOAD)
+@overload(hooks.platform_geometry, **_OVERLOAD)
 def _geometry(P, s):
     if _is_plate(P):
         return lambda P, s: (math.cos(s[2]), math.sin(s[2]))
 
 
-@overload(integrator.platform_damper_kinematics, **_OVERLOAD)
+@overload(hooks.platform_damper_kinematics, **_OVERLOAD)
 def _damper_kinematics(P, g, s, b, geo):
     if _is_plate(P):
         def kinematics(P, g, s, b, geo):
@@ -160,7 +162,7 @@ def _damper_kinematics(P, g, s, b, geo):
         return kinematics
 
 
-@overload(integrator.platform_damper_load, **_OVERLOAD)
+@overload(hooks.platform_damper_load, **_OVERLOAD)
 def _damper_load(P, g, force, lever):
     if _is_plate(P):
         def load(P, g, force, lever):
@@ -195,7 +197,7 @@ def spring_forces(P, xr, yr, cth, sth):
     return fx, fy, mz
 
 
-@overload(integrator.platform_derivative, **_OVERLOAD)
+@overload(hooks.platform_derivative, **_OVERLOAD)
 def _derivative(P, s, b, geo, load):
     if _is_plate(P):
         def derivative(P, s, b, geo, load):
@@ -205,14 +207,14 @@ def _derivative(P, s, b, geo, load):
         return derivative
 
 
-@overload(integrator.platform_equilibrium, **_OVERLOAD)
+@overload(hooks.platform_equilibrium, **_OVERLOAD)
 def _equilibrium(P, laws, params, cc_off, w, rest_base):
     if _is_plate(P):
         return lambda P, laws, params, cc_off, w, rest_base: rest_equilibrium(P, laws, params, cc_off, w, rest_base,
                                                                               (0.0, 0.0, 0.0))
 
 
-@overload(integrator.platform_reference, **_OVERLOAD)
+@overload(hooks.platform_reference, **_OVERLOAD)
 def _reference(P, eq, base):
     if _is_plate(P):
         def reference(P, eq, base):
@@ -225,19 +227,19 @@ def _reference(P, eq, base):
         return reference
 
 
-@overload(integrator.platform_initial_state, **_OVERLOAD)
+@overload(hooks.platform_initial_state, **_OVERLOAD)
 def _initial_state(P, eq, b0):
     if _is_plate(P):
         return lambda P, eq, b0: (b0[0] + eq[0], b0[1] + eq[1], eq[2], b0[2], b0[3], 0.0)
 
 
-@overload(integrator.platform_base_sample, **_OVERLOAD)
+@overload(hooks.platform_base_sample, **_OVERLOAD)
 def _base_sample(P, base, k):
     if _is_plate(P):
         return lambda P, base, k: (base[0, k], base[2, k], base[1, k], base[3, k])
 
 
-@overload(integrator.platform_sample, **_OVERLOAD)
+@overload(hooks.platform_sample, **_OVERLOAD)
 def _sample(P, k, s, b, eq, ref, w, sums, hist, store):
     if _is_plate(P):
         def sample(P, k, s, b, eq, ref, w, sums, hist, store):
@@ -269,7 +271,7 @@ def _sample(P, k, s, b, eq, ref, w, sums, hist, store):
         return sample
 
 
-@overload(integrator.platform_measured, **_OVERLOAD)
+@overload(hooks.platform_measured, **_OVERLOAD)
 def _measured(P, s):
     if _is_plate(P):
         def measured(P, s):
@@ -282,7 +284,7 @@ def _measured(P, s):
         return measured
 
 
-@overload(integrator.platform_store_mean, **_OVERLOAD)
+@overload(hooks.platform_store_mean, **_OVERLOAD)
 def _store_mean(P, k, mean, s_sample, acc, hist, store):
     if _is_plate(P):
         def store_mean(P, k, mean, s_sample, acc, hist, store):

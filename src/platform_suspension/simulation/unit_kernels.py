@@ -31,19 +31,21 @@ from numba import njit, prange
 from numba import types as nt
 from numba.extending import overload
 
-from . import integrator
+from . import hooks, integrator
 from . import kernels as kernels_module
 from . import laws as laws_module
 from . import tuples
 from .compiled_cache import refresh_if_dependencies_changed
-from .integrator import DIVERGENCE_LIMIT, GEOMETRY_ROWS, W_C1, W_FORCE, W_R, W_RD0, integrate, platform_class
+from .hooks import platform_class
+from .integrator import DIVERGENCE_LIMIT, GEOMETRY_ROWS, W_C1, W_FORCE, W_R, W_RD0, integrate
 from .kernels import DESIGN, Q_DAMPERS, Q_LEVEL, Q_MASS, Q_STIFFNESS, both_forms
 from .laws import law_static_offset
 from ..models.damper_model import PARAMETERS
 
 # The kernels below inline the integrator, its helpers and the models' laws: recompile them when
 # any of those files changes (numba tracks only this file); before they are compiled.
-refresh_if_dependencies_changed(__file__, [integrator.__file__, tuples.__file__, kernels_module.__file__]
+refresh_if_dependencies_changed(__file__, [integrator.__file__, hooks.__file__, tuples.__file__,
+                                 kernels_module.__file__]
                                 + laws_module.model_files())
 
 # Rows of the stored history.
@@ -61,6 +63,9 @@ class UnitPlatform(NamedTuple):
     level: float
     dampers: float
 
+    #: The integrator inlines the unit's Runge-Kutta step (its sub-step is short: a call costs a third).
+    INLINE_STEP = True
+
 
 _OVERLOAD = dict(jit_options=dict(cache=True, fastmath=False, nogil=True), inline="always")
 _NJIT = dict(cache=True, fastmath=False, nogil=True)
@@ -73,80 +78,80 @@ def _is_unit(P) -> bool:
 # State (x, x'); base point (u, u'); one damper (its geometry column is unused), whose
 # generalised force is its force on x.
 
-@overload(integrator.platform_dampers, **_OVERLOAD)
+@overload(hooks.platform_dampers, **_OVERLOAD)
 def _dampers(P, w):
     if _is_unit(P):
         return lambda P, w: 1
 
 
-@overload(integrator.platform_group, **_OVERLOAD)
+@overload(hooks.platform_group, **_OVERLOAD)
 def _group(P, g):
     if _is_unit(P):
         return lambda P, g: 0
 
 
-@overload(integrator.platform_share, **_OVERLOAD)
+@overload(hooks.platform_share, **_OVERLOAD)
 def _share(P, g):
     if _is_unit(P):
         return lambda P, g: P.dampers
 
 
-@overload(integrator.platform_level, **_OVERLOAD)
+@overload(hooks.platform_level, **_OVERLOAD)
 def _level(P, a):
     if _is_unit(P):
         return lambda P, a: P.level
 
 
-@overload(integrator.platform_geometry, **_OVERLOAD)
+@overload(hooks.platform_geometry, **_OVERLOAD)
 def _geometry(P, s):
     if _is_unit(P):
         return lambda P, s: 0.0
 
 
-@overload(integrator.platform_damper_kinematics, **_OVERLOAD)
+@overload(hooks.platform_damper_kinematics, **_OVERLOAD)
 def _damper_kinematics(P, g, s, b, geo):
     if _is_unit(P):
         return lambda P, g, s, b, geo: (s[0] - b[0], s[1] - b[1], s[1], 1.0)
 
 
-@overload(integrator.platform_damper_load, **_OVERLOAD)
+@overload(hooks.platform_damper_load, **_OVERLOAD)
 def _damper_load(P, g, force, lever):
     if _is_unit(P):
         return lambda P, g, force, lever: (force,)
 
 
-@overload(integrator.platform_derivative, **_OVERLOAD)
+@overload(hooks.platform_derivative, **_OVERLOAD)
 def _derivative(P, s, b, geo, load):
     if _is_unit(P):
         # m x'' = -F - 4k (x - u)  (Eq. 1)
         return lambda P, s, b, geo, load: (s[1], -(load[0] + P.stiffness * (s[0] - b[0])) * (1.0 / P.mass))
 
 
-@overload(integrator.platform_equilibrium, **_OVERLOAD)
+@overload(hooks.platform_equilibrium, **_OVERLOAD)
 def _equilibrium(P, laws, params, cc_off, w, rest_base):
     if _is_unit(P):
         return lambda P, laws, params, cc_off, w, rest_base: (law_static_offset(laws[0], params[0], P.stiffness),)
 
 
-@overload(integrator.platform_reference, **_OVERLOAD)
+@overload(hooks.platform_reference, **_OVERLOAD)
 def _reference(P, eq, base):
     if _is_unit(P):
         return lambda P, eq, base: 0.0
 
 
-@overload(integrator.platform_initial_state, **_OVERLOAD)
+@overload(hooks.platform_initial_state, **_OVERLOAD)
 def _initial_state(P, eq, b0):
     if _is_unit(P):
         return lambda P, eq, b0: (b0[0] + eq[0], b0[1])
 
 
-@overload(integrator.platform_base_sample, **_OVERLOAD)
+@overload(hooks.platform_base_sample, **_OVERLOAD)
 def _base_sample(P, base, k):
     if _is_unit(P):
         return lambda P, base, k: (base[0, k], base[1, k])
 
 
-@overload(integrator.platform_sample, **_OVERLOAD)
+@overload(hooks.platform_sample, **_OVERLOAD)
 def _sample(P, k, s, b, eq, ref, w, sums, hist, store):
     if _is_unit(P):
         def sample(P, k, s, b, eq, ref, w, sums, hist, store):
@@ -165,13 +170,13 @@ def _sample(P, k, s, b, eq, ref, w, sums, hist, store):
         return sample
 
 
-@overload(integrator.platform_measured, **_OVERLOAD)
+@overload(hooks.platform_measured, **_OVERLOAD)
 def _measured(P, s):
     if _is_unit(P):
         return lambda P, s: (s[1],)
 
 
-@overload(integrator.platform_store_mean, **_OVERLOAD)
+@overload(hooks.platform_store_mean, **_OVERLOAD)
 def _store_mean(P, k, mean, s_sample, acc, hist, store):
     if _is_unit(P):
         def store_mean(P, k, mean, s_sample, acc, hist, store):

@@ -1,0 +1,51 @@
+"""The parallel compile step and the borrowed array views of the integrator's loop."""
+
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from numba import njit
+
+from platform_suspension.simulation import precompile
+from platform_suspension.simulation.kernels import borrowed
+
+SIMULATION = Path(precompile.__file__).parent
+
+
+def test_every_kernel_module_is_in_a_compile_group():
+    # A module whose kernels compile when it loads calls refresh_if_dependencies_changed first;
+    # the shared helpers (kernels, laws) load in every group's process.
+    kernel_modules = {path.stem for path in SIMULATION.glob("*.py")
+                      if re.search(r"^refresh_if_dependencies_changed\(__file__", path.read_text(), re.M)}
+    grouped = {name.rsplit(".", 1)[1] for group in precompile.KERNEL_GROUPS for name in group}
+    assert kernel_modules - {"kernels", "laws"} == grouped
+
+
+def test_the_groups_load_on_their_own_without_the_other_platform():
+    # The point of the groups: the unit's process does not compile the plate's kernels.
+    code = ("import sys, " + ", ".join(precompile.KERNEL_GROUPS[0])
+            + "; print('platform_suspension.simulation.plate_kernels' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.strip() == "False"
+
+
+def test_a_failing_group_is_reported_by_name():
+    with pytest.raises(RuntimeError, match="no_such_module_here"):
+        precompile.compile_in_parallel((("json",), ("no_such_module_here",)))
+    assert precompile.compile_in_parallel((("json",),)) >= 0.0
+
+
+@njit
+def _write_through(a):
+    view = borrowed(a)
+    view[1] = 5.0
+    return view.sum(), view.shape[0]
+
+
+def test_a_borrowed_view_is_the_same_memory():
+    a = np.arange(4.0)
+    total, n = _write_through(a)
+    assert a[1] == 5.0 and total == 0.0 + 5.0 + 2.0 + 3.0 and n == 4
