@@ -307,8 +307,8 @@ def _advance(P, laws, params, cc_off, cc_on, s, w, h, j, dtau, period, table, bk
     tau0 = j * dtau
     frac = 0.0
     while frac < 1.0:
+        nxt = 1.0
         if split:
-            nxt = 1.0
             for i in range(nd):
                 if frac < w[W_SPLIT, i] < nxt:
                     nxt = w[W_SPLIT, i]
@@ -320,7 +320,6 @@ def _advance(P, laws, params, cc_off, cc_on, s, w, h, j, dtau, period, table, bk
             bm = interpolate(hermite_coefficients(tau0 + 0.5 * (frac + nxt) * dtau, period), bk0, bk1)
             be = interpolate(hermite_coefficients(tau0 + nxt * dtau, period), bk0, bk1)
         else:
-            nxt = 1.0
             d = h
             target_row = W_TARGET
             b1 = interpolate(table_row(table, 2 * j), bk0, bk1)
@@ -559,30 +558,27 @@ def integrate(P, G, laws, params, flags, base, fs, substeps, delay_steps, lag, s
         ring_size = max(ring_size, delay_steps[a] + 2)
     # The run's own arrays live here, for the whole run; the loop works on borrowed views.
     return _integrate(P, laws, params, flags, base, fs, substeps, delay_steps, lag, store, hist, acc, sums,
-                      scratch_array(G, ring_size), hermite_tables(fs, substeps))
+                      scratch_array(G, ring_size), ring_size, hermite_tables(fs, substeps))
 
 
 @njit(**_NJIT)
 def _integrate(P, laws, params, flags, base, fs, substeps, delay_steps, lag, store, hist, acc, sums, w_owner,
-               table_owner):
-    """:func:`integrate` with its scratch array and Hermite table, on borrowed views of every
-    array: the caller holds the arrays for the whole call."""
+               ring_size, table_owner):
+    """:func:`integrate` with its scratch array (delay lines of `ring_size` sub-steps) and
+    Hermite table, on borrowed views of the arrays the sub-step loop uses: the caller holds
+    them for the whole call."""
     w = borrowed(w_owner)
     table = borrowed(table_owner)
     base = borrowed(base)
     hist = borrowed(hist)
     acc = borrowed(acc)
     sums = borrowed(sums)
-    flags = borrowed(flags)
-    delay_steps = borrowed(delay_steps)
-    lag = borrowed(lag)
     n = base.shape[1]
     nd = w.shape[1]
     period = 1.0 / fs
     h = period / substeps
     dtau = 1.0 / substeps
     groups = flags.shape[0]
-    ring_size = (w.shape[0] - W_ROWS) // 2
     level = np.empty(groups)
     switching = False
     for a in range(groups):
