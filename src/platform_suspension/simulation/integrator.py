@@ -553,12 +553,23 @@ def integrate(P, G, laws, params, flags, base, fs, substeps, delay_steps, lag, s
     index : int
         Sample at which the run diverged (n when it did not).
     """
-    ring_size = 2
-    for a in range(flags.shape[0]):
-        ring_size = max(ring_size, delay_steps[a] + 2)
+    ring_size = delay_line_length(delay_steps)
     # The run's own arrays live here, for the whole run; the loop works on borrowed views.
     return _integrate(P, laws, params, flags, base, fs, substeps, delay_steps, lag, store, hist, acc, sums,
                       scratch_array(G, ring_size), ring_size, hermite_tables(fs, substeps))
+
+
+@njit(**_NJIT)
+def delay_line_length(delay_steps):
+    """Sub-steps a run's delay lines hold: the longest delay plus two.
+
+    A call, so that its caller sees a run-time integer: a length computed in place starts as
+    the literal 2 in numba's typing, which compiled the whole scheme a second time for it.
+    """
+    length = 2
+    for a in range(delay_steps.shape[0]):
+        length = max(length, delay_steps[a] + 2)
+    return length
 
 
 @njit(**_NJIT)
@@ -614,7 +625,7 @@ def _integrate(P, laws, params, flags, base, fs, substeps, delay_steps, lag, sto
     v_sample = platform_measured(P, s)
     v_half_prev = v_sample
     sums[:] = 0.0
-    step = 0
+    step = np.int64(0)  # not the literal 0: the helpers it enters would compile twice
     for k in range(n):
         bk0 = platform_base_sample(P, base, k)
         bk1 = platform_base_sample(P, base, k + 1 if k + 1 < n else k)
