@@ -171,21 +171,26 @@ def _stage(P, laws, params, cc_off, cc_on, s, b, w, cmd_row, rd_row, y_row, z_ro
         r, rd, vabs, lever = platform_damper_kinematics(P, g, s, b, geo)
         w[rd_row, i] = rd
         a = platform_group(P, g)
+        # The group's data, picked once per damper (each pick by a run-time index copies the
+        # whole tuple).
         laws_a = laws[a]
+        params_a = params[a]
+        off_a = cc_off[a]
+        on_a = cc_on[a]
         y = w[y_row, i]
         # cmd is the damper's command, or the held on (1) / off (0) state of its law.
-        cc = select(laws_a, params[a], cc_off[a], cc_on[a], w[cmd_row, i])
+        cc = select(laws_a, params_a, off_a, on_a, w[cmd_row, i])
         if z_update == Z_MID:
-            z = law_z_mid(laws_a, params[a], select(laws_a, params[a], cc_off[a], cc_on[a], w[W_CQ, i]), cc, r, rd,
-                          y, w[W_Z, i], hh, 0.5 * (w[W_RD1, i] + rd))
+            z = law_z_mid(laws_a, params_a, select(laws_a, params_a, off_a, on_a, w[W_CQ, i]), cc, r, rd, y,
+                          w[W_Z, i], hh, 0.5 * (w[W_RD1, i] + rd))
             w[W_ZM, i] = z
         elif z_update == Z_END:
-            z = law_z_end(laws_a, params[a], cc, select(laws_a, params[a], cc_off[a], cc_on[a], w[W_CM, i]), r, rd, y,
+            z = law_z_end(laws_a, params_a, cc, select(laws_a, params_a, off_a, on_a, w[W_CM, i]), r, rd, y,
                           w[W_Z, i], w[W_ZM, i], dt, 0.5 * (w[W_RD2, i] + w[W_RD3, i]))
             w[W_Z4, i] = z
         else:
             z = w[z_row, i]
-        f1, yd = law_force(laws_a, params[a], cc, r, rd, vabs, platform_level(P, a), y, z)
+        f1, yd = law_force(laws_a, params_a, cc, r, rd, vabs, platform_level(P, a), y, z)
         f = platform_share(P, g) * f1
         w[yd_row, i] = yd
         if record:
