@@ -37,10 +37,10 @@ A class attribute ``INLINE_STEP = True`` (not a field) makes the integrator inli
 platform's Runge-Kutta step instead of calling it: worth it where a sub-step is short (the
 unit's, where the call costs a third), not for a large platform (a much longer compile).
 
-A platform's kernels pass ``integrate`` run-time values, not literals (``store`` as
-``hist.shape[1] > 0``, not ``False``): numba compiles a called function once per argument type,
-and a literal is a type of its own, so a literal argument compiles the whole scheme again
-(minutes on a fresh machine).
+numba compiles a called function once per argument type, and a literal (``store=False``
+written out) is a type of its own: ``integrate`` turns ``store`` into a run-time value before
+the scheme, so a literal costs only its small wrapper again, but a platform's own wrappers of
+``integrate`` should pass other arguments (sizes, counts) as run-time values too.
 
 The functions below are the Python-side names of the hooks: numba ``overload`` attaches each
 platform's compiled implementations to them; they never run in Python.

@@ -560,7 +560,9 @@ def integrate(P, G, laws, params, flags, base, fs, substeps, delay_steps, lag, s
     """
     ring_size = delay_line_length(delay_steps)
     # The run's own arrays live here, for the whole run; the loop works on borrowed views.
-    return _integrate(P, laws, params, flags, base, fs, substeps, delay_steps, lag, store, hist, acc, sums,
+    # bool(store): a caller's literal True or False is a type of its own in numba's typing, and
+    # would compile the whole scheme once more for it; bool() makes it a run-time value.
+    return _integrate(P, laws, params, flags, base, fs, substeps, delay_steps, lag, bool(store), hist, acc, sums,
                       scratch_array(G, ring_size), ring_size, hermite_tables(fs, substeps))
 
 

@@ -418,13 +418,11 @@ def integrate_plate_batch(laws_x, laws_y, flags, designs, mass, inertia, params_
         Outputs, as returned by :func:`integrate_plate`.
     """
     dummy = np.empty((OUT_FIXED, 0))
-    # False, as a run-time value: the literal False would compile a second copy of the scheme.
-    store = dummy.shape[1] > 0
     geometry = plate_geometry(dm_axis, dm_d, dm_share)
     for i in prange(designs.shape[0]):
         # The pairs are built inside the loop: a parallel loop cannot capture a nested tuple.
         st, k = integrate(plate_platform(designs[i], mass, inertia, spring_moments, seat_d), geometry,
-                          (laws_x, laws_y), (params_x, params_y), flags, base, fs, substeps, delay_steps, lag, store,
+                          (laws_x, laws_y), (params_x, params_y), flags, base, fs, substeps, delay_steps, lag, False,
                           dummy, acc[i], sums[i])
         status[i] = st
         index[i] = k

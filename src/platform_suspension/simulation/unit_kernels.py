@@ -290,12 +290,10 @@ def integrate_batch(laws, switching, command_is_level, designs, p, u, ud, fs, su
         (n_candidates,) outputs, as returned by :func:`integrate_unit`.
     """
     dummy = np.empty((OUT_ROWS, 0))
-    # False, as a run-time value: the literal False would compile a second copy of the scheme.
-    store = dummy.shape[1] > 0
     base = _stack(u, ud)
     for i in prange(designs.shape[0]):
         q = (designs[i, Q_MASS], designs[i, Q_STIFFNESS], designs[i, Q_LEVEL], designs[i, Q_DAMPERS])
-        st, k, s2 = _run(laws, switching, command_is_level, q, p, base, fs, substeps, delay_steps, lag, store, dummy,
+        st, k, s2 = _run(laws, switching, command_is_level, q, p, base, fs, substeps, delay_steps, lag, False, dummy,
                          acc[i])
         status[i] = st
         index[i] = k
