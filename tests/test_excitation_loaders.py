@@ -74,6 +74,23 @@ def test_csv_g_tagged_columns_are_converted_with_standard_gravity(tmp_path):
     assert STANDARD_GRAVITY == 9.80665
 
 
+def test_unit_suffixes_in_column_names_are_converted(tmp_path):
+    # Loggers often name the unit in the column: ax_m_s2, acc_y_g, z_acc_mm_s2 ("_" for "/").
+    t, s = _signals()
+    path = _write_csv(tmp_path / "suffix.csv", ["time_s", "ax_m_s2", "acc_y_g", "z_acc_mm_s2"],
+                      [t, s["x"], s["y"] / STANDARD_GRAVITY, s["z"] * 1e3])
+    record = load(path)
+    _assert_record(record, s)
+    assert record.metadata["units_read"] == {"x": "m/s^2", "y": "g", "z": "mm/s^2"}
+    np.savez(tmp_path / "suffix.npz", time=t, acc_x_g=s["x"] / STANDARD_GRAVITY)
+    _assert_record(load(tmp_path / "suffix.npz"), s, axes="x")
+    # A suffix that is no acceleration unit names the unit to fix; a suffix and units= disagreeing
+    # are refused as for a tag.
+    bad = _write_csv(tmp_path / "bad.csv", ["time_s", "ax_furlong"], [t, s["x"]])
+    assert "unknown acceleration unit 'furlong'" in _input_error(bad)
+    assert "units" in _input_error(path, units="m/s^2")
+
+
 def test_units_argument_and_comment_apply_to_untagged_columns(tmp_path):
     t, s = _signals()
     cols = [t, s["x"] / STANDARD_GRAVITY, s["y"] / STANDARD_GRAVITY]

@@ -22,7 +22,7 @@ UNIFORM_RTOL = 1e-6  # of the time step
 
 ACCEL_UNITS = {
     "m/s^2": 1.0, "m/s2": 1.0, "ms^-2": 1.0, "ms-2": 1.0, "m*s^-2": 1.0, "m.s^-2": 1.0,
-    "m/s/s": 1.0, "mps2": 1.0, "m/sec^2": 1.0,
+    "m/s/s": 1.0, "mps2": 1.0, "ms2": 1.0, "m/sec^2": 1.0,
     "g": STANDARD_GRAVITY, "gn": STANDARD_GRAVITY, "g0": STANDARD_GRAVITY,
     "mg": STANDARD_GRAVITY * 1e-3,
     "mm/s^2": 1e-3, "mm/s2": 1e-3,
@@ -106,19 +106,43 @@ def classify_column(label: str):
                 raise InputError(f"unknown time unit {tag!r} in column {label!r}; use s or ms")
             factor = TIME_UNITS[key]
         return ("time", factor)
+    axis = _axis(name)
+    if axis is not None:
+        if tag is not None:
+            accel_factor(tag, f"column {label!r}")
+        return ("axis", axis, tag)
+    if tag is None:
+        return _axis_with_unit_suffix(name, label)
+    return None
+
+
+def _axis(name: str) -> str | None:
     for pattern in AXIS_PATTERNS:
         m = pattern.match(name)
         if m:
-            if tag is not None:
-                accel_factor(tag, f"column {label!r}")
-            return ("axis", m.group(1), tag)
+            return m.group(1)
+    return None
+
+
+def _axis_with_unit_suffix(name: str, label: str):
+    """("axis", axis, unit) of a name like ``ax_m_s2`` or ``acc_x_g`` (the unit after an
+    underscore, ``_`` for ``/``, as the damper-test columns take it); None if no axis name
+    comes before an underscore."""
+    suffixes = [(name[:i], name[i + 1:]) for i in range(1, len(name) - 1) if name[i] == "_"]
+    candidates = [(_axis(prefix), suffix.replace("_", "/")) for prefix, suffix in suffixes]
+    candidates = [(axis, unit) for axis, unit in candidates if axis is not None]
+    for axis, unit in candidates:
+        if normalise_unit(unit) in ACCEL_UNITS:
+            return ("axis", axis, unit)
+    if candidates:
+        accel_factor(candidates[-1][1], f"column {label!r}")  # raises: names the unit to fix
     return None
 
 
 def unknown_column(label: str, where: str) -> InputError:
     return InputError(
         f"{where}: column {label!r} is neither a time column nor an axis; name columns "
-        f"t/time/time_s and x, y, z (or ax, acc_x, ...), or remove it"
+        f"t/time/time_s and x, y, z (or ax, acc_x, ..., with a unit as x [g] or ax_m_s2), or remove it"
     )
 
 

@@ -14,7 +14,8 @@ CSV and other text (``.csv``, also ``.txt``, ``.dat``)
     other line is a header naming the columns, separated by commas (or semicolons, tabs,
     spaces). A time column is called ``t``, ``time``, ``time_s`` or ``time_ms`` (a ``[s]`` /
     ``[ms]`` tag is allowed); axis columns are ``x``, ``y``, ``z``, also ``ax``, ``acc_x``,
-    ``accel_x``, ``x_acc``, ..., optionally with a unit tag: ``x [m/s^2]``, ``x (g)``. A file
+    ``accel_x``, ``x_acc``, ..., optionally with a unit tag, ``x [m/s^2]``, ``x (g)``, or a
+    unit suffix after an underscore (``_`` for ``/``), ``ax_m_s2``, ``acc_x_g``. A file
     of numbers only (no header) is read when its columns are named with the `columns`
     argument, e.g. ``"x,y,z"``. Without a time column the sampling rate must be stated
     (comment line or the `fs` argument). The numeric body is read at the speed of
