@@ -2,6 +2,8 @@
 
 from pathlib import Path
 
+from types import MappingProxyType
+
 import numpy as np
 import pytest
 
@@ -9,6 +11,7 @@ from platform_suspension.errors import InputError
 from platform_suspension.identification import DamperTest, load_damper_test
 from platform_suspension.identification.fit import identified_set_text, identify_damper
 from platform_suspension.models import MRBoucWen, load_parameter_set
+from platform_suspension.models.parameter_sets import DamperParameterSet
 from platform_suspension.simulation.stroke import damper_force_response, normalised_rms_error
 
 SHARED_RECORD = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "sd1000_white_noise_test.csv"
@@ -78,6 +81,65 @@ def test_round_trip_recovers_a_known_sets_force_within_its_noise(tmp_path):
     assert pset.identification["errors"][0]["normalised_rms_error"] == pytest.approx(train.normalised_rms_error)
     model = MRBoucWen(3000.0, 1.0, parameter_set=path)
     assert model.parameter_set.parameters["eta"] == pytest.approx(result.parameters["eta"])
+
+
+def lugre_test(truth, seed=4, fs=2000.0, duration=6.0, noise=0.03):
+    """A LuGre test generated from `truth`, with force noise; the command (0 / 1.5 A, 1 Hz) is on
+    at the 60 % split, where a run from rest has to build the bristle state."""
+    rng = np.random.default_rng(seed)
+    n = int(duration * fs)
+    t = np.arange(n) / fs
+    f = rng.uniform(0.5, 6.0, 8)
+    ph = rng.uniform(0, 2 * np.pi, 8)
+    a = 0.003 / np.sqrt(8)
+    x = (a * np.sin(2 * np.pi * f[:, None] * t + ph[:, None])).sum(0)
+    v = (a * 2 * np.pi * f[:, None] * np.cos(2 * np.pi * f[:, None] * t + ph[:, None])).sum(0)
+    c = np.where((t % 1.0) < 0.5, 0.0, 1.5)
+    true_force = damper_force_response(truth, x, v, c, fs).force
+    measured = true_force + noise * np.std(true_force) * rng.standard_normal(n)
+    return DamperTest("lugre synthetic", fs, t, x, v, c, measured, "A", "file", {}), true_force
+
+
+def _with_filter(pset, eta):
+    return DamperParameterSet(name=f"{pset.name} eta {eta:g}", model=pset.model, status="assumed", citation="",
+                              command_unit=pset.command_unit, command_range=pset.command_range,
+                              parameters=MappingProxyType({**dict(pset.parameters), "eta": float(eta)}), notes="")
+
+
+def test_a_start_without_filter_is_a_candidate_and_held_out_data_continue_the_record():
+    # The data come from the start set itself (no command filter): the search must be able to
+    # answer "no filter", and the held-out 40 % must be judged as the continuation of the record.
+    truth = load_parameter_set("lord_rd1097_lugre_assumed")
+    test, true_force = lugre_test(truth)
+    split = test.segment(0.0, 0.6).n_samples
+    noise_held_out = np.std(test.force[split:] - true_force[split:]) / np.std(test.force[split:])
+    result = identify_damper(test, model="lugre", seed=1, maxiter=4, popsize=3, polish_evaluations=200,
+                             substeps=1, stride=2)
+    (start_train, start_valid), (train, valid) = result.start_errors, result.errors
+    assert train.normalised_rms_error <= 1.02 * start_train.normalised_rms_error
+    assert result.parameters.get("eta", np.inf) > 1000.0  # no filter, or one faster than 1 ms
+    # The true set on the held-out part: at the noise level as a continuation; started from
+    # rest at the split it is far off (the bristles and the command there are not at rest).
+    assert start_valid.normalised_rms_error < 1.1 * noise_held_out
+    assert valid.normalised_rms_error < 1.1 * noise_held_out
+    held_out = test.segment(0.6, 1.0)
+    from_rest = damper_force_response(truth, held_out.displacement, held_out.velocity, held_out.command, test.fs)
+    assert from_rest.normalised_rms_error(held_out.force) > 2.0 * noise_held_out
+    # The result carries the force its errors are on.
+    assert len(result.forces) == len(result.tests) == 2
+    assert normalised_rms_error(result.forces[1], result.tests[1].force) == valid.normalised_rms_error
+
+
+def test_a_command_filter_is_found_from_a_start_without_one():
+    truth = _with_filter(load_parameter_set("lord_rd1097_lugre_assumed"), 40.0)  # 25 ms
+    test, _ = lugre_test(truth)
+    result = identify_damper(test, model="lugre", seed=1, maxiter=8, popsize=4, polish_evaluations=200,
+                             substeps=1, stride=2)
+    assert "tau" in [v.name for v in result.variables]
+    assert result.parameters["eta"] == pytest.approx(40.0, rel=0.1)
+    start_train, _ = result.start_errors
+    train, _ = result.errors
+    assert train.normalised_rms_error < 0.5 * start_train.normalised_rms_error
 
 
 def test_identification_is_deterministic_for_a_seed():

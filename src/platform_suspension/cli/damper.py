@@ -125,7 +125,7 @@ def predict(parameter_set: str, record: Path, out: Path, json_path: Path | None,
 @click.option("--validate", "validate", multiple=True, type=click.Path(dir_okay=False, path_type=Path),
               metavar="RECORD", help="Validation record (repeatable); evaluated, not fitted.")
 @click.option("--train-fraction", type=float, default=0.6, show_default=True,
-              help="Share of each training record fitted (from its start); the rest is held out for validation.")
+              help="Share of each training record fitted (from its start); the rest is held out for validation, as the record's continuation.")
 @click.option("--seed", type=int, default=0, show_default=True, help="Seed of the global search.")
 @click.option("--no-delay", is_flag=True, help="Do not fit a command delay.")
 @click.option("--maxiter", type=int, default=40, show_default=True, help="Generations of the global search.")
@@ -148,7 +148,6 @@ def identify(records, model, out, start_from, validate, train_fraction, seed, no
     from ..identification.fit import identified_set_text, identify_damper
     from ..models import load_parameter_set
     from ..report.figures import save_figure
-    from ..simulation.stroke import damper_force_response
 
     if out.suffix.lower() != ".toml":
         raise InputError(f"--out must end in .toml, got {str(out)!r}; choose a .toml name")
@@ -168,9 +167,8 @@ def identify(records, model, out, start_from, validate, train_fraction, seed, no
     write_text_atomic(out, text)
     pset = load_parameter_set(out)  # read back: the file is a set like any other
     written = []
-    for i, t in enumerate(result.tests):
-        f = damper_force_response(pset, t.displacement, t.velocity, t.command, t.fs).force
-        role = "training" if i < len(tests) else "validation"
+    for i, (t, f, e) in enumerate(zip(result.tests, result.forces, result.errors)):
+        role = e.role
         fig = plot_force_fit(t, f, title=f"{set_name} on {t.name} ({role})", unit=pset.command_unit)
         written.append(save_figure(fig, fig_dir / f"{out.stem}_{i + 1}_{role}.png"))
     click.echo(f"identified {model} set {set_name!r} in {result.elapsed_s:.0f} s ({result.evaluations} simulations, "

@@ -13,7 +13,9 @@ test_data.DamperTest`) with the compiled damper
 2. *Global search*: :func:`scipy.optimize.differential_evolution` with a fixed seed over
    bounds a factor `span` either side of the start (log-scaled for coefficients, linear
    for n, beta / gamma, the preload and the delay), the start itself in the first
-   population.
+   population. A start set without a command filter searches the filter's time constant
+   ``tau = 1 / eta`` from 0 (no filter, the start) to 0.1 s, so that the start is a
+   candidate and no filter is a possible answer.
 3. *Polish*: :func:`scipy.optimize.least_squares` (trust-region reflective, inside the
    same bounds) on the force residual.
 
@@ -21,6 +23,14 @@ The misfit is the sum over training tests of the squared normalised RMS error
 ``(RMS(F_model - F_measured) / std(F_measured))^2``, evaluated at every `stride`-th sample
 of a simulation at every sample with `substeps` sub-steps (the reported errors use the full
 records at the default 20 kHz integration). Deterministic for a seed.
+
+The held-out part of a training record (``train_fraction < 1``) is validated as the
+continuation of its record: the model runs over the whole record, driven by its measured
+motion and command only, and its force is compared with the measured one after the split.
+Its internal states and filtered command at the split are then the model's own, as they
+would be in service; a run started from rest there would add a start-up transient that no
+set avoids (for a LuGre damper, a tenth of a second that can triple the error). Validation
+records given on their own start from rest, as every record does.
 
 References
 ----------
@@ -53,6 +63,9 @@ DEFAULT_START = {"bouc-wen": "spencer_1997_sd1000", "lugre": "lord_rd1097_lugre_
 MODELS = tuple(MODEL_PARAMETERS)
 #: Command filter rate bounds when the start set has none [1/s] (1/eta from 1 ms to 0.1 s).
 ETA_BOUNDS = (10.0, 1000.0)
+#: Bounds of the command filter's time constant 1 / eta, searched when the start set has no
+#: filter [s]: 0 is no filter (the start), the upper bound that of ETA_BOUNDS.
+TAU_BOUNDS = (0.0, 1.0 / ETA_BOUNDS[0])
 #: Delay bounds [s] (measured MR response times are 5-25 ms).
 DELAY_BOUNDS = (0.0, 0.03)
 #: Exponent bounds of the Bouc-Wen model.
@@ -68,7 +81,8 @@ class FitVariable:
     Attributes
     ----------
     name : str
-        Parameter name, or ``"beta_ratio"`` (beta / gamma) or ``"preload"`` (k1 x0 [N]).
+        Parameter name, or ``"beta_ratio"`` (beta / gamma), ``"preload"`` (k1 x0 [N]) or
+        ``"tau"`` (the command filter's time constant 1 / eta [s], 0 for no filter).
     lower, upper : float
         Bounds in the parameter's unit.
     log : bool
@@ -158,6 +172,9 @@ class IdentificationResult:
         Range of the command the training records span [command unit].
     command_unit : str
         Unit of the command.
+    tests, forces : tuple
+        The training and validation records (or parts) the errors are on, and the identified
+        set's force on each [N] (a held-out part as the continuation of its record).
     """
 
     model: str
@@ -174,6 +191,7 @@ class IdentificationResult:
     command_range: tuple[float, float]
     command_unit: str
     tests: tuple = field(default=(), repr=False, compare=False)
+    forces: tuple = field(default=(), repr=False, compare=False)
 
     def error(self, role: str) -> tuple[RecordError, ...]:
         """The errors of one role (``"training"`` or ``"validation"``)."""
@@ -207,7 +225,8 @@ def _variables(model: str, start: Mapping[str, float], span: float, fit_delay: b
     if eta:
         log_var("eta", eta, max(eta / span, ETA_BOUNDS[0] / 10), eta * span)
     else:
-        out.append(FitVariable("eta", ETA_BOUNDS[0], ETA_BOUNDS[1], True, math.sqrt(ETA_BOUNDS[0] * ETA_BOUNDS[1])))
+        # No filter in the start: search the time constant from 0 (no filter, the start itself).
+        out.append(FitVariable("tau", *TAU_BOUNDS, False, 0.0))
     if fit_delay:
         d0 = min(max(float(start.get("delay", 0.0)), DELAY_BOUNDS[0]), DELAY_BOUNDS[1])
         out.append(FitVariable("delay", *DELAY_BOUNDS, False, d0))
@@ -217,7 +236,14 @@ def _variables(model: str, start: Mapping[str, float], span: float, fit_delay: b
 def _parameters(model: str, variables: Sequence[FitVariable], q: np.ndarray, fixed: Mapping[str, float]) -> dict:
     values = {v.name: v.from_search(float(x)) for v, x in zip(variables, q)}
     p = dict(fixed)
-    p.update({k: v for k, v in values.items() if k not in ("beta_ratio", "preload")})
+    for name, value in values.items():
+        if name == "tau":  # the filter's time constant: eta = 1 / tau, 0 for no filter
+            if value > 0.0:
+                p["eta"] = 1.0 / value
+            else:
+                p.pop("eta", None)
+        elif name not in ("beta_ratio", "preload"):
+            p[name] = value
     if model == "bouc-wen":
         p["beta"] = values["beta_ratio"] * p["gamma"]
         p["x0"] = values["preload"] / p["k1"] if p["k1"] > 0 else 0.0
@@ -278,13 +304,23 @@ def _start_scale(pset: DamperParameterSet, tests, substeps: int) -> float:
     return num / den
 
 
-def _errors(pset, tests, role) -> list[RecordError]:
-    out = []
-    for t in tests:
-        r = damper_force_response(pset, t.displacement, t.velocity, t.command, t.fs)
-        out.append(RecordError(t.name, role, r.normalised_rms_error(t.force), r.rms_error(t.force), t.n_samples,
-                               t.duration_s))
-    return out
+def _predicted_forces(pset, tests, training, held_out, validation) -> list[np.ndarray]:
+    """The model force on each of ``training + held_out + validation`` (module docstring).
+
+    `training` and `held_out` are the two parts of `tests` (none held out: `training` is
+    `tests`); each record runs once, over its whole length, and its parts are cut from that
+    run, so a training part is exactly its run from rest and a held-out part continues it.
+    """
+    whole = [damper_force_response(pset, t.displacement, t.velocity, t.command, t.fs).force for t in tests]
+    forces = [f[:part.n_samples] for f, part in zip(whole, training)]
+    forces += [f[f.size - part.n_samples:] for f, part in zip(whole, held_out)]
+    forces += [damper_force_response(pset, v.displacement, v.velocity, v.command, v.fs).force for v in validation]
+    return forces
+
+
+def _errors(forces, tests, roles) -> list[RecordError]:
+    return [RecordError(t.name, role, normalised_rms_error(f, t.force), float(np.sqrt(np.mean((f - t.force) ** 2))),
+                        t.n_samples, t.duration_s) for f, t, role in zip(forces, tests, roles)]
 
 
 def identify_damper(tests, *, model: str = "bouc-wen", start_from=None, validation=(), train_fraction: float = 0.6,
@@ -305,7 +341,8 @@ def identify_damper(tests, *, model: str = "bouc-wen", start_from=None, validati
         Records only evaluated, not fitted.
     train_fraction : float, default 0.6
         Share of each training record (its beginning) that is fitted; the rest is held out
-        and reported as validation. 1 fits the whole records.
+        and reported as validation, as the continuation of the record (module docstring).
+        1 fits the whole records.
     seed : int, default 0
         Seed of the differential evolution.
     fit_delay : bool, default True
@@ -419,8 +456,11 @@ def identify_damper(tests, *, model: str = "bouc-wen", start_from=None, validati
             params.pop("delay", None)
         lo_c, hi_c = _command_range(training)
         pset = _make_set(params, model, name, "identified", tests[0].command_unit, (lo_c, hi_c), "")
-        start_errors = _errors(start_set, training, "training") + _errors(start_set, validating, "validation")
-        errors = _errors(pset, training, "training") + _errors(pset, validating, "validation")
+        parts = training + validating
+        roles = ["training"] * len(training) + ["validation"] * len(validating)
+        start_errors = _errors(_predicted_forces(start_set, tests, training, held_out, validation), parts, roles)
+        forces = _predicted_forces(pset, tests, training, held_out, validation)
+        errors = _errors(forces, parts, roles)
         bar.set(1)
 
     settings = {
@@ -440,7 +480,7 @@ def identify_damper(tests, *, model: str = "bouc-wen", start_from=None, validati
         start_force_scale=float(factor), start_errors=tuple(start_errors), errors=tuple(errors),
         variables=tuple(variables), settings=MappingProxyType(settings), evaluations=int(misfit.evaluations),
         elapsed_s=time.perf_counter() - t_start, command_range=(lo_c, hi_c), command_unit=tests[0].command_unit,
-        tests=tuple(training + validating),
+        tests=tuple(parts), forces=tuple(forces),
     )
 
 
@@ -553,7 +593,7 @@ def identified_set_text(result: IdentificationResult, *, name: str, command_line
         f"# Written by: {command_line}",
         "# Rerun that command to reproduce it (deterministic for the seed).",
         f"# Fitted on the first {100 * s['train_fraction']:g} % of each training record"
-        + (f"; the last {100 * (1 - s['train_fraction']):g} % is held out for validation." if s["train_fraction"] < 1
+        + (f"; the last {100 * (1 - s['train_fraction']):g} % is held out for validation (as the record's continuation)." if s["train_fraction"] < 1
            else "."),
         "# Errors: RMS of the force error / standard deviation of the measured force, at 20 kHz integration.",
     ]
@@ -593,7 +633,7 @@ def identified_set_text(result: IdentificationResult, *, name: str, command_line
         f"elapsed_s = {_toml(round(result.elapsed_s, 1))}",
         "",
         "[identification.bounds]",
-        "# Searched quantity = [lower, upper]; beta_ratio = beta / gamma, preload = k1 x0 [N].",
+        "# Searched quantity = [lower, upper]; beta_ratio = beta / gamma, preload = k1 x0 [N], tau = 1 / eta [s] (0: no filter).",
     ]
     for v in result.variables:
         lines.append(f"{v.name} = {_toml([float(v.lower), float(v.upper)])}  # {'log' if v.log else 'linear'}, start {v.start:.6g}")
