@@ -128,6 +128,51 @@ def test_pareto_command_one_line_errors(tmp_path, capsys):
     assert exc.value.code == 2 and "--excitation" in capsys.readouterr().err
 
 
+USER_STUDY = """
+[study]
+name = "user-fronts"
+platform = "two-unit"
+weight = 0.9
+integration_time_s = 4.0
+window_start_s = 2.0
+[excitation]
+record = "default"
+[directions.y]
+mass_kg = 180.0
+[suspensions.soft.y]
+model = "passive"
+k = [2500.0, 7000.0]
+c = [200.0, 3000.0]
+[suspensions.lord.y]
+model = "mr-lugre"
+parameter_set = "lord_rd1097_lugre_calibrated"
+k = [2500.0, 7000.0]
+command = [0.0, 4.0]
+[optimiser]
+population_size = 5
+max_generations = 4
+"""
+
+
+def test_pareto_all_takes_the_suspensions_a_users_study_names(tmp_path, capsys):
+    study = tmp_path / "user.toml"
+    study.write_text(USER_STUDY)
+    with pytest.raises(SystemExit) as exc:
+        main(["pareto", "--suspension", "all", "--direction", "y", "--study", str(study), "--population", "12",
+              "--generations", "3", "--json", str(tmp_path / "p.json")])
+    assert exc.value.code == 0
+    d = json.loads((tmp_path / "p.json").read_text())
+    assert list(d["fronts"]) == ["soft", "lord"]
+    assert set(d["fronts"]["lord"]["intervals"]) == {"k", "command"}
+    assert all(f["points"] and "eq27_optimum" in f and "paper" not in f for f in d["fronts"].values())
+    capsys.readouterr()
+    with pytest.raises(SystemExit) as exc:
+        main(["pareto", "--suspension", "skyhook", "--direction", "y", "--study", str(study)])
+    assert exc.value.code == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "soft y, lord y" in err
+
+
 def test_pareto_command_on_a_record_file(tmp_path):
     fs, n = 200.0, 8000
     rng = np.random.default_rng(5)

@@ -10,12 +10,10 @@ from ..errors import InputError
 from .options import load_record_from_options, record_options
 from .tradeoff_options import interval_option, parse_intervals, scheduler_option
 
-SUSPENSIONS = ("passive", "skyhook", "mr")
-
-
 @click.command(name="pareto")
-@click.option("--suspension", type=click.Choice(SUSPENSIONS + ("all",)), required=True,
-              help="Suspension of the study; all: the three on one figure, each with its Eq. 27 optimum.")
+@click.option("--suspension", required=True, metavar="NAME",
+              help="Suspension of the study (the packaged one's: passive, skyhook, mr); all: every one the study "
+                   "has in the direction, on one figure, each with its Eq. 27 optimum.")
 @click.option("--direction", type=click.Choice(["x", "y"]), required=True, help="Platform unit.")
 @click.option("--study", "study_path", type=click.Path(dir_okay=False, path_type=Path), default=None,
               metavar="FILE.toml", help="Study file (default the paper's two-unit study).")
@@ -54,7 +52,13 @@ def pareto(suspension, direction, study_path, excitation, fs, units, columns, in
         check_output_dir(out_dir)
     bounds = parse_intervals(intervals)
     study = load_study(study_path)
-    names = SUSPENSIONS if suspension == "all" else (suspension,)
+    if suspension == "all":
+        names = tuple(c.suspension for c in study.cases if c.direction == direction)
+        if not names:
+            raise InputError(f"the study has no suspension in direction {direction!r}; it has "
+                             + ", ".join(c.label for c in study.cases))
+    else:
+        names = (suspension,)
     for name in names:
         study.case(name, direction)
     if excitation is None:

@@ -70,8 +70,8 @@ def plot_fronts(fronts: Mapping[str, object], direction: str, title: str | None 
     """
     fig = Figure(figsize=(7.0, 5.0), layout="constrained")
     ax = fig.subplots()
-    for name, cf in fronts.items():
-        colour = COLOURS.get(name)
+    for k, (name, cf) in enumerate(fronts.items()):
+        colour = COLOURS.get(name, f"C{k}")  # a user's suspension: one colour for its front and points
         F = cf.front.F
         i, j = cf.front.objectives.index(FRONT_X), cf.front.objectives.index(FRONT_Y)
         order = np.argsort(F[:, i], kind="stable")
