@@ -64,6 +64,23 @@ def test_mr_is_bouc_wen_in_x_and_lugre_in_y_with_the_studys_masses(record_file, 
     assert "m = 200 kg" in out and "static equilibrium" in out
 
 
+def test_a_parameter_sets_model_is_the_one_simulated(record_file, tmp_path, capsys):
+    # A LuGre set in x (the study's x unit is Bouc-Wen) is simulated as the LuGre unit it is,
+    # with the same numbers as the model built directly.
+    from platform_suspension.excitation import load
+
+    out_json = tmp_path / "lugre_x.json"
+    code, out, err = run(["simulate", "--suspension", "mr", "--direction", "x", "--param", "k=3005.4",
+                          "--param", "command=2.0", "--parameter-set", "lord_rd1097_lugre_calibrated",
+                          "--excitation", str(record_file), "--duration", "4", "--json", str(out_json)], capsys)
+    assert code == 0, err
+    data = json.loads(out_json.read_text())
+    assert data["suspension"] == "MRLuGre" and data["parameter_set"] == "lord_rd1097_lugre_calibrated"
+    expected = simulate(MRLuGre(3005.4, 2.0, parameter_set="lord_rd1097_lugre_calibrated"), 220.0,
+                        load(record_file).axis("x"), 4.0).metrics()
+    assert data["metrics"]["weighted_rms_acceleration_m_s2"] == expected.weighted_rms_acceleration
+
+
 def test_default_excitation_is_the_embedded_record(capsys):
     code, out, err = run(["simulate", "--suspension", "skyhook", "--param", "k=4119.7", "--param", "c_sky=2000",
                           "--duration", "2"], capsys)

@@ -62,8 +62,14 @@ def _build(kind: str, direction: str, params: dict[str, float], parameter_set: s
         return Passive(params["k"], params["c"])
     if kind == "skyhook":
         return Skyhook(params["k"], params["c_sky"])
-    # The study's MR units: one Bouc-Wen damper in x, two LuGre dampers in y (SPEC 3).
-    cls = MRBoucWen if direction == "x" else MRLuGre
+    if parameter_set is not None:
+        from ..models import load_parameter_set
+
+        # The set names its model: a LuGre set is simulated as LuGre dampers in either direction.
+        cls = MRLuGre if load_parameter_set(parameter_set).model == "lugre" else MRBoucWen
+    else:
+        # The study's MR units: one Bouc-Wen damper in x, two LuGre dampers in y (SPEC 3).
+        cls = MRBoucWen if direction == "x" else MRLuGre
     kwargs = {key: params[key] for key in _OPTIONAL["mr"] if key in params}
     if parameter_set is not None:
         kwargs["parameter_set"] = parameter_set
@@ -72,7 +78,8 @@ def _build(kind: str, direction: str, params: dict[str, float], parameter_set: s
 
 @click.command(name="simulate")
 @click.option("--suspension", "kind", type=click.Choice(["passive", "skyhook", "mr"]), required=True,
-              help="Suspension type; mr is the Bouc-Wen damper in x and the two LuGre dampers in y.")
+              help="Suspension type; mr is the study's MR unit of the direction (one Bouc-Wen damper in x, two "
+                   "LuGre dampers in y), or the model of --parameter-set.")
 @click.option("--direction", type=click.Choice(["x", "y"]), default="x", show_default=True,
               help="Platform unit and record axis.")
 @click.option("--param", "params", multiple=True, metavar="NAME=VALUE",
@@ -81,7 +88,8 @@ def _build(kind: str, direction: str, params: dict[str, float], parameter_set: s
 @click.option("--mass", type=float, default=None, metavar="KG",
               help="Platform mass [kg]; default 220 in x, 170 in y (the study).")
 @click.option("--parameter-set", default=None, metavar="NAME|PATH",
-              help="Damper parameter set of the mr suspension (a name from suspensions/data or a .toml file).")
+              help="Damper parameter set of the mr suspension (a name from models/data or a .toml file); its "
+                   "model (bouc-wen or lugre) is the one simulated.")
 @click.option("--excitation", type=click.Path(dir_okay=False, path_type=Path), default=None, metavar="FILE",
               help="Acceleration record to load; default the embedded excavator-cabin record.")
 @record_options

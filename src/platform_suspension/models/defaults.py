@@ -2,7 +2,7 @@
 
 This module is the one place that says which set is the default for each damper model, so a
 calibration can repoint a default without touching any model code: set a constant to the name
-of a set file in ``suspensions/data`` (without ``.toml``) or to a path.
+of a set file in ``models/data`` (without ``.toml``) or to a path.
 """
 
 #: Default parameter set of :class:`~platform_suspension.models.MRBoucWen`: Spencer et

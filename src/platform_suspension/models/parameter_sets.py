@@ -1,6 +1,6 @@
 """Damper parameter sets: identified (or assumed, or calibrated) MR damper models as data.
 
-Every set is a TOML file, one per source, in ``suspensions/data`` (shipped with the package)
+Every set is a TOML file, one per source, in ``models/data`` (shipped with the package)
 or anywhere else (pass its path). A file states the model it parametrises, its source, its
 status, the unit and identified range of its command, and the parameter values in SI units::
 
@@ -27,7 +27,7 @@ A *calibrated* set derives from another one and records how it was obtained::
 The loader resolves ``derived_from``: model, command unit and range, citation and parameters
 come from the parent unless the file overrides them (a ``[parameters]`` table in the derived
 file overrides single values), and the force scales multiply. A user adds a set by dropping a
-file into ``suspensions/data`` (it is then listed by :func:`available_parameter_sets` and can
+file into ``models/data`` (it is then listed by :func:`available_parameter_sets` and can
 be named) or by passing the path of a file anywhere.
 
 An *identified* set (``status = "identified"``, written by ``platform-suspension damper
@@ -174,7 +174,7 @@ def available_parameter_sets() -> tuple[str, ...]:
     Returns
     -------
     tuple of str
-        Names accepted by :func:`load_parameter_set` (file stems of ``suspensions/data/*.toml``
+        Names accepted by :func:`load_parameter_set` (file stems of ``models/data/*.toml``
         that hold a damper set).
     """
     names = []
