@@ -173,6 +173,53 @@ def test_pareto_all_takes_the_suspensions_a_users_study_names(tmp_path, capsys):
     assert err.count("\n") == 1 and "soft y, lord y" in err
 
 
+def test_a_plate_front_is_joint_and_its_points_are_the_plates_own_metrics(record, tmp_path, capsys):
+    # A plate study optimises each suspension over x and y at once: its front is in (RMS resultant
+    # travel, a_V), and every point is what a single simulation of that design gives.
+    from platform_suspension.simulation.plate import simulate_plate
+
+    study = replace(load_study("plate-3dof"), integration_time_s=4.0)
+    cf = pareto_case(study, "passive", None, record, population_size=12, generations=3, seed=0)
+    assert cf.direction is None and cf.front.objectives == ("rms_travel_m", "total_value_m_s2")
+    assert list(cf.front.variables) == ["k_x", "c_x", "k_y", "c_y"]
+    assert _dominated_pairs(cf.front.F) == 0
+    unit, = (u for u in study.platform.units(study) if u.suspension == "passive")
+    template = study.platform.template(study, unit)
+    for p in cf.points[:2]:
+        m = simulate_plate(template.replace(**p.parameters), record, 4.0, start=study.window_start_s).metrics()
+        assert p.objectives["rms_travel_m"] == m.rms_travel
+        assert p.objectives["total_value_m_s2"] == m.total_value
+    with pytest.raises(InputError, match="its front has no direction"):
+        pareto_case(study, "passive", "x", record)
+    with pytest.raises(InputError, match="k_x, c_x, k_y, c_y"):
+        pareto_case(study, "passive", None, record, intervals={"k": (3000.0, 4000.0)})
+    narrowed = pareto_case(study, "passive", None, record, intervals={"c_y": (500.0, 600.0)}, population_size=8,
+                           generations=1)
+    assert narrowed.front.to_dict()["intervals"]["c_y"] == [500.0, 600.0]
+    assert np.all((narrowed.front.X[:, 3] >= 500.0) & (narrowed.front.X[:, 3] <= 600.0))
+
+
+def test_pareto_command_on_a_plate_study(small_study, tmp_path, capsys):
+    plate = small_study("plate-3dof")
+    with pytest.raises(SystemExit) as exc:
+        main(["pareto", "--suspension", "skyhook", "--study", str(plate), "--population", "8", "--generations", "2",
+              "--out", str(tmp_path / "fronts")])
+    assert exc.value.code == 0
+    d = json.loads((tmp_path / "fronts" / "pareto_plate.json").read_text())
+    assert d["direction"] is None and set(d["intervals"]) == {"k_x", "c_sky_x", "k_y", "c_sky_y"}
+    assert set(d["eq27_optimum"]) == {"parameters", "rms_travel_m", "total_value_m_s2"}
+    assert (tmp_path / "fronts" / "pareto_plate.png").stat().st_size > 0
+    capsys.readouterr()
+    for argv in (["--direction", "x"], ["--scheduler", "dask"]):
+        with pytest.raises(SystemExit) as exc:
+            main(["pareto", "--suspension", "passive", "--study", str(plate)] + argv)
+        assert exc.value.code == 2 and capsys.readouterr().err.count("\n") == 1
+    two_unit = small_study("two-unit")
+    with pytest.raises(SystemExit) as exc:
+        main(["pareto", "--suspension", "passive", "--study", str(two_unit)])
+    assert exc.value.code == 2 and "give --direction x or y" in capsys.readouterr().err
+
+
 def test_pareto_command_on_a_record_file(tmp_path):
     fs, n = 200.0, 8000
     rng = np.random.default_rng(5)

@@ -14,7 +14,9 @@ from .tradeoff_options import interval_option, parse_intervals, scheduler_option
 @click.option("--suspension", required=True, metavar="NAME",
               help="Suspension of the study (the packaged one's: passive, skyhook, mr); all: every one the study "
                    "has in the direction, on one figure, each with its Eq. 27 optimum.")
-@click.option("--direction", type=click.Choice(["x", "y"]), required=True, help="Platform unit.")
+@click.option("--direction", type=click.Choice(["x", "y"]), default=None,
+              help="Platform unit of a two-unit study (required there); a plate study's front is over x and y "
+                   "together, so it takes none.")
 @click.option("--study", "study_path", type=click.Path(dir_okay=False, path_type=Path), default=None,
               metavar="FILE.toml", help="Study file (default the paper's two-unit study).")
 @click.option("--excitation", type=click.Path(dir_okay=False, path_type=Path), default=None, metavar="RECORD",
@@ -31,10 +33,12 @@ from .tradeoff_options import interval_option, parse_intervals, scheduler_option
               help="Write the JSON and the figure (fronts with the Eq. 27 optima) into DIR.")
 def pareto(suspension, direction, study_path, excitation, fs, units, columns, intervals, population,
            generations, seed, scheduler, json_path, out_dir) -> None:
-    """Non-dominated designs in (RMS relative displacement, weighted RMS acceleration).
+    """Non-dominated designs in (travel, comfort): the two objectives Eq. 27 weighs.
 
-    The front is found by NSGA-II on the compiled batch simulation over the study's window;
-    its hypervolume (pymoo's indicator) is given up to the reference point printed with it.
+    Two-unit study: per direction, (RMS relative displacement, weighted RMS acceleration a_w);
+    plate study: over x and y together, (RMS resultant travel, vibration total value a_V). The
+    front is found by NSGA-II on the compiled batch simulation over the study's window; its
+    hypervolume (pymoo's indicator) is given up to the reference point printed with it.
     """
     from rich.console import Console
     from rich.markup import escape
@@ -43,7 +47,7 @@ def pareto(suspension, direction, study_path, excitation, fs, units, columns, in
     from .._io import atomic_dir, check_output_dir, check_output_path, write_json_atomic
     from ..report.tradeoff import FrontBars
     from ..study import load_excitation, load_study
-    from ..study.pareto import pareto_case
+    from ..study.pareto import front_cases, pareto_case
     from ..study.scheduler import make_scheduler
 
     if json_path is not None:
@@ -53,14 +57,16 @@ def pareto(suspension, direction, study_path, excitation, fs, units, columns, in
     bounds = parse_intervals(intervals)
     study = load_study(study_path)
     if suspension == "all":
-        names = tuple(c.suspension for c in study.cases if c.direction == direction)
+        names = tuple(dict.fromkeys(c.suspension for c in study.cases if direction in (None, c.direction)))
         if not names:
             raise InputError(f"the study has no suspension in direction {direction!r}; it has "
                              + ", ".join(c.label for c in study.cases))
     else:
         names = (suspension,)
     for name in names:
-        study.case(name, direction)
+        front_cases(study, name, direction)  # a one-line error before any front is computed
+    if direction is None and scheduler not in (None, "local"):  # before a cluster starts
+        raise InputError(f"a {study.platform_name} front runs in this process; drop --scheduler or give local")
     if excitation is None:
         given = [n for n, v in (("--fs", fs), ("--units", units), ("--columns", columns)) if v is not None]
         if given:
@@ -79,11 +85,14 @@ def pareto(suspension, direction, study_path, excitation, fs, units, columns, in
                                        with_paper=with_paper)
     data = (fronts[names[0]].to_dict() if len(names) == 1
             else {"direction": direction, "fronts": {n: f.to_dict() for n, f in fronts.items()}})
+    where = f"direction {direction}" if direction is not None else "x and y together"
+    tag = direction if direction is not None else "plate"  # the output files' suffix
     console = Console(highlight=False, soft_wrap=True)
-    console.print(f"Pareto fronts, direction {direction}, {label}: window {study.window_start_s:g} s + "
+    console.print(f"Pareto fronts, {where}, {label}: window {study.window_start_s:g} s + "
                   f"{study.integration_time_s:g} s, NSGA-II {population} x {generations}, seed {seed}")
     table = Table(show_header=True, header_style="bold")
-    for col in ("suspension", "points", "travel [mm]", "a_w [m/s^2]", "hypervolume", "reference point"):
+    comfort = "a_w [m/s^2]" if direction is not None else "a_V [m/s^2]"
+    for col in ("suspension", "points", "travel [mm]", comfort, "hypervolume", "reference point"):
         table.add_column(escape(col), justify="left" if col == "suspension" else "right")
     for name, cf in fronts.items():
         F = cf.front.F
@@ -100,6 +109,6 @@ def pareto(suspension, direction, study_path, excitation, fs, units, columns, in
         from ..report.tradeoff import plot_fronts
 
         with atomic_dir(out_dir) as tmp:
-            write_json_atomic(tmp / f"pareto_{direction}.json", data)
-            save_figure(plot_fronts(fronts, direction), tmp / f"pareto_{direction}.png")
-        console.print(f"wrote {out_dir}/pareto_{direction}.json, pareto_{direction}.png")
+            write_json_atomic(tmp / f"pareto_{tag}.json", data)
+            save_figure(plot_fronts(fronts, direction), tmp / f"pareto_{tag}.png")
+        console.print(f"wrote {out_dir}/pareto_{tag}.json, pareto_{tag}.png")

@@ -17,8 +17,11 @@ from matplotlib.figure import Figure
 
 from .figures import COLOURS
 
-#: Objective keys of a front, as the JSON names them, and their axis labels (in mm and m/s^2).
-FRONT_X, FRONT_Y = "rms_relative_displacement_m", "weighted_rms_acceleration_m_s2"
+#: Axis labels of a front's objectives (f_disp drawn in mm, f_acc in m/s^2), by their JSON names.
+FRONT_LABELS = {"rms_relative_displacement_m": "RMS relative displacement [mm]",
+                "weighted_rms_acceleration_m_s2": "weighted RMS acceleration a_w [m/s^2]",
+                "rms_travel_m": "RMS resultant travel of the seat [mm]",
+                "total_value_m_s2": "vibration total value a_V [m/s^2]"}
 
 
 class FrontBars:
@@ -53,16 +56,16 @@ def plot_front(front) -> Figure:
     return fig
 
 
-def plot_fronts(fronts: Mapping[str, object], direction: str, title: str | None = None) -> Figure:
-    """The fronts of several suspensions of one direction on the same axes.
+def plot_fronts(fronts: Mapping[str, object], direction: str | None, title: str | None = None) -> Figure:
+    """The fronts of several suspensions of one direction (or of a plate) on the same axes.
 
     Parameters
     ----------
     fronts : mapping of str to CaseFront
         ``{suspension: front}``; a front's ``optimum`` (Eq. 27) and ``paper`` point are marked
         when present.
-    direction : str
-        For the title.
+    direction : str or None
+        For the title (None: a plate's fronts, over x and y together).
 
     Returns
     -------
@@ -70,23 +73,25 @@ def plot_fronts(fronts: Mapping[str, object], direction: str, title: str | None 
     """
     fig = Figure(figsize=(7.0, 5.0), layout="constrained")
     ax = fig.subplots()
+    x_key = y_key = None
     for k, (name, cf) in enumerate(fronts.items()):
         colour = COLOURS.get(name, f"C{k}")  # a user's suspension: one colour for its front and points
         F = cf.front.F
-        i, j = cf.front.objectives.index(FRONT_X), cf.front.objectives.index(FRONT_Y)
-        order = np.argsort(F[:, i], kind="stable")
-        ax.plot(1e3 * F[order, i], F[order, j], ".-", ms=3, lw=0.8, color=colour, label=f"{name} front")
+        x_key, y_key = cf.front.objectives  # (f_disp, f_acc), as the platform names them
+        order = np.argsort(F[:, 0], kind="stable")
+        ax.plot(1e3 * F[order, 0], F[order, 1], ".-", ms=3, lw=0.8, color=colour, label=f"{name} front")
         if cf.optimum is not None:
-            ax.plot(1e3 * cf.optimum[FRONT_X], cf.optimum[FRONT_Y], "*", ms=13, color=colour, mec="k",
+            ax.plot(1e3 * cf.optimum[x_key], cf.optimum[y_key], "*", ms=13, color=colour, mec="k",
                     label=f"{name} Eq. 27 optimum")
         if cf.paper is not None:
-            ax.plot(1e3 * cf.paper[FRONT_X], cf.paper[FRONT_Y], "D", ms=7, mfc="none", mec=colour, mew=1.6,
+            ax.plot(1e3 * cf.paper[x_key], cf.paper[y_key], "D", ms=7, mfc="none", mec=colour, mew=1.6,
                     label=f"{name} paper (Table 1)")
-    ax.set_xlabel("RMS relative displacement [mm]")
-    ax.set_ylabel("weighted RMS acceleration a_w [m/s^2]")
+    ax.set_xlabel(FRONT_LABELS.get(x_key, f"{x_key} [x 1e-3]"))
+    ax.set_ylabel(FRONT_LABELS.get(y_key, str(y_key)))
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)
-    ax.set_title(title or f"Trade-off, direction {direction}")
+    ax.set_title(title or ("Trade-off, plate (x and y together)" if direction is None
+                           else f"Trade-off, direction {direction}"))
     return fig
 
 

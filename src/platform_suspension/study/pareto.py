@@ -1,9 +1,12 @@
-"""The trade-off of one case of a two-unit study: its Pareto front in (f_disp, f_acc).
+"""The trade-off of one optimisation of a study: its Pareto front in (f_disp, f_acc).
 
-:func:`pareto_case` builds the case's problem (:meth:`TwoUnitPlatform.problem`, the compiled
-batch), names its objectives as the reports do (``rms_relative_displacement_m``, Eq. 29, and
-``weighted_rms_acceleration_m_s2``, Eq. 28) and runs NSGA-II on it
-(:func:`~platform_suspension.optimization.pareto`), in process or on a Dask cluster.
+:func:`pareto_case` builds the problem the study optimises with Eq. 27 (its platform's
+``problem``, the compiled batch), names its objectives as the platform's reports do and runs
+NSGA-II on it (:func:`~platform_suspension.optimization.pareto`). A two-unit study has a front
+per suspension and direction (``rms_relative_displacement_m``, Eq. 29, and
+``weighted_rms_acceleration_m_s2``, Eq. 28), in process or on a Dask cluster; a plate study one
+per suspension over x and y together (``rms_travel_m``, the seat's resultant travel, and
+``total_value_m_s2``, a_V of Eq. 30), in process.
 """
 
 from __future__ import annotations
@@ -16,11 +19,22 @@ import numpy as np
 
 from ..errors import InputError
 from ..optimization import NSGA2, DesignVariable, ParetoFront, Problem, Termination, pareto
-from ..platforms import OptimisationUnit, TwoUnitPlatform
+from ..platforms import OptimisationUnit
 from .scheduler import LocalScheduler, ScheduledEvaluation, UnitTask
 
-#: Objectives of a front, in this order: (f_disp, f_acc) as the JSON names them.
+#: Objectives of a two-unit front, in this order: (f_disp, f_acc) as the JSON names them.
 FRONT_OBJECTIVES = ("rms_relative_displacement_m", "weighted_rms_acceleration_m_s2")
+
+
+def front_objectives(study) -> tuple[str, str]:
+    """The names of a front's objectives (f_disp, f_acc) as the study's platform reports them."""
+    keys = study.platform.objective_keys
+    return (keys["f_disp"], keys["f_acc"])
+
+
+def _joint(study) -> bool:
+    """Whether the study's platform optimises a suspension over all directions at once (the plate)."""
+    return study.platform_name != "two-unit"
 
 
 @dataclass(frozen=True)
@@ -30,8 +44,10 @@ class CaseFront:
     Attributes
     ----------
     front : ParetoFront
-        Objectives ``rms_relative_displacement_m`` [m] and ``weighted_rms_acceleration_m_s2`` [m/s^2].
-    suspension, direction : str
+        Objectives (f_disp [m], f_acc [m/s^2]) named as the platform reports them (:func:`front_objectives`).
+    suspension : str
+    direction : str or None
+        The direction of a two-unit front; None for a plate's (x and y together).
     window_start_s, window_duration_s : float
         The window of Eq. 28-29 [s].
     optimum : Mapping or None
@@ -42,7 +58,7 @@ class CaseFront:
 
     front: ParetoFront
     suspension: str
-    direction: str
+    direction: str | None
     window_start_s: float
     window_duration_s: float
     optimum: Mapping | None = None
@@ -75,23 +91,47 @@ class CaseFront:
         return self.front.plot(ax, **kwargs)
 
 
-def with_intervals(study, suspension: str, direction: str, intervals: Mapping[str, tuple[float, float]] | None):
-    """The study with the case's search intervals replaced by `intervals` (``{name: (lo, hi)}``)."""
-    case = study.case(suspension, direction)
+def with_intervals(study, suspension: str, direction: str | None, intervals: Mapping[str, tuple[float, float]] | None):
+    """The study with the case's search intervals replaced by `intervals` (``{name: (lo, hi)}``).
+
+    A plate study (`direction` None) names its joint variables with their axis, ``k_x``, ``c_y``.
+    """
+    cases = front_cases(study, suspension, direction)
     if not intervals:
         return study
-    names = [v.name for v in case.variables]
+    names = {(v.name if direction is not None else f"{v.name}_{c.direction}"): (c, v.name)
+             for c in cases for v in c.variables}
     unknown = [n for n in intervals if n not in names]
     if unknown:
-        raise InputError(f"--interval {unknown[0]} is not a design variable of {suspension} {direction}; "
-                         f"it has {', '.join(names)}")
-    variables = tuple(DesignVariable(v.name, *intervals[v.name], v.unit) if v.name in intervals else v
-                      for v in case.variables)
-    return study.with_case(replace(case, variables=variables))
+        label = suspension if direction is None else f"{suspension} {direction}"
+        raise InputError(f"--interval {unknown[0]} is not a design variable of {label}; it has {', '.join(names)}")
+    for case in cases:
+        given = {var: intervals[n] for n, (c, var) in names.items() if c is case and n in intervals}
+        variables = tuple(DesignVariable(v.name, *given[v.name], v.unit) if v.name in given else v
+                          for v in case.variables)
+        study = study.with_case(replace(case, variables=variables))
+    return study
 
 
-def case_problem(study, suspension: str, direction: str, record, scheduler=None) -> tuple[Problem, object]:
-    """The case's problem with objectives (f_disp, f_acc) as :data:`FRONT_OBJECTIVES`.
+def front_cases(study, suspension: str, direction: str | None) -> tuple:
+    """The cases of one front: the suspension in `direction` (two-unit) or in every direction
+    (plate, `direction` None); a one-line InputError when the study has no such front."""
+    if _joint(study):
+        if direction is not None:
+            raise InputError(f"a {study.platform_name} study optimises each suspension over x and y together; "
+                             "its front has no direction: drop --direction")
+        for unit in study.platform.units(study):
+            if unit.suspension == suspension:
+                return unit.cases
+        raise InputError(f"the study has no suspension {suspension!r}; it has "
+                         + ", ".join(u.suspension for u in study.platform.units(study)))
+    if direction is None:
+        raise InputError("a two-unit study has a front per direction; give --direction x or y")
+    return (study.case(suspension, direction),)
+
+
+def case_problem(study, suspension: str, direction: str | None, record, scheduler=None) -> tuple[Problem, object]:
+    """The front's problem, objectives (f_disp, f_acc) named by :func:`front_objectives`.
 
     Returns
     -------
@@ -99,18 +139,18 @@ def case_problem(study, suspension: str, direction: str, record, scheduler=None)
     object or None
         The scheduled evaluation to close after use (None in process).
     """
-    if study.platform_name != "two-unit":
-        raise InputError(f"a front is computed per direction of a two-unit study; {study.name!r} is a "
-                         f"{study.platform_name} study")
-    platform = TwoUnitPlatform()
-    case = study.case(suspension, direction)
-    base_problem = platform.problem(study, OptimisationUnit(suspension, (case,)), record)
+    cases = front_cases(study, suspension, direction)
+    platform = study.platform
+    base_problem = platform.problem(study, OptimisationUnit(suspension, cases), record)
     scheduled = None
+    if _joint(study) and not (scheduler is None or isinstance(scheduler, LocalScheduler)):
+        raise InputError(f"a {study.platform_name} front runs in this process; drop --scheduler or give local")
     if scheduler is None or isinstance(scheduler, LocalScheduler):
         def evaluate(X):
             F = base_problem.evaluate(X)
             return np.column_stack([F[:, 1], F[:, 0]])
     else:
+        case, = cases
         d = study.directions[direction]
         task = UnitTask(case, platform.k_factor(study, direction), d.mass_kg, study.integration_time_s,
                         study.window_start_s, study.weighting)
@@ -119,12 +159,15 @@ def case_problem(study, suspension: str, direction: str, record, scheduler=None)
         def evaluate(X):
             F = scheduled.per_base(X)[0]
             return np.column_stack([F[:, 1], F[:, 0]])
-    problem = Problem(base_problem.variables, evaluate, objectives=FRONT_OBJECTIVES, name=base_problem.name)
+    problem = Problem(base_problem.variables, evaluate, objectives=front_objectives(study), name=base_problem.name)
     return problem, scheduled
 
 
-def paper_point(study, suspension: str, direction: str) -> dict | None:
-    """The paper's design point of a case from the study's ``[paper]`` tables, or None."""
+def paper_point(study, suspension: str, direction: str | None) -> dict | None:
+    """The paper's design point of a case from the study's ``[paper]`` tables, or None (a plate's
+    front: the paper gives no design point of the plate)."""
+    if direction is None:
+        return None
     case = study.case(suspension, direction)
     params = {v.name: study.paper_value(suspension, direction, v.name) for v in case.variables}
     objectives = {k: study.paper_value(suspension, direction, k) for k in FRONT_OBJECTIVES}
@@ -133,7 +176,7 @@ def paper_point(study, suspension: str, direction: str) -> dict | None:
     return {"parameters": {k: float(v) for k, v in params.items()}, **{k: float(v) for k, v in objectives.items()}}
 
 
-def pareto_case(study, suspension: str, direction: str, record, *, intervals=None, population_size: int = 40,
+def pareto_case(study, suspension: str, direction: str | None, record, *, intervals=None, population_size: int = 40,
                 generations: int = 40, seed: int = 0, scheduler=None, progress=None,
                 with_optimum: bool = False, with_paper: bool = False) -> CaseFront:
     """The Pareto front of one case (NSGA-II), seeded and deterministic.
@@ -141,9 +184,10 @@ def pareto_case(study, suspension: str, direction: str, record, *, intervals=Non
     Parameters
     ----------
     study : StudyDefinition
-        A two-unit study (its window, masses, models, intervals).
-    suspension, direction : str
-        The case.
+        The study (its platform, window, masses, models, intervals).
+    suspension : str
+    direction : str or None
+        The direction of a two-unit study's case; None for a plate study (x and y together).
     record : Record
         The excitation.
     intervals : mapping, optional
@@ -172,19 +216,20 @@ def pareto_case(study, suspension: str, direction: str, record, *, intervals=Non
         if progress is None:
             front = pareto(problem, algorithm, termination, seed=seed)
         else:
-            with progress(f"front {suspension} {direction}", generations) as advance:
+            with progress(f"front {suspension}" + ("" if direction is None else f" {direction}"),
+                          generations) as advance:
                 front = pareto(problem, algorithm, termination, seed=seed, callback=advance)
     finally:
         if scheduled is not None:
             scheduled.close()
     optimum = None
     if with_optimum:
-        from .driver import optimise_case
+        from .driver import optimise
 
-        res = optimise_case(study, suspension, direction, record, seed=seed)
-        optimum = MappingProxyType({"parameters": dict(res.parameters),
-                                    "rms_relative_displacement_m": float(res.objectives["f_disp"]),
-                                    "weighted_rms_acceleration_m_s2": float(res.objectives["f_acc"])})
+        res = optimise(study, OptimisationUnit(suspension, front_cases(study, suspension, direction)), record, seed=seed)
+        disp, acc = front_objectives(study)
+        optimum = MappingProxyType({"parameters": dict(res.parameters), disp: float(res.objectives["f_disp"]),
+                                    acc: float(res.objectives["f_acc"])})
     paper = paper_point(study, suspension, direction) if with_paper else None
     return CaseFront(front, suspension, direction, float(study.window_start_s), float(study.integration_time_s),
                      optimum=optimum, paper=None if paper is None else MappingProxyType(paper))
