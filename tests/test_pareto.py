@@ -244,3 +244,22 @@ def test_front_draws_on_given_axes(passive_front):
     with pytest.raises(InputError, match="axes"):
         passive_front.front.plot(None)
     assert len(plot_fronts({"passive": passive_front}, "x").axes) == 1
+
+
+def test_a_users_suspension_keeps_one_colour_and_none_of_the_papers(passive_front):
+    from matplotlib.colors import to_hex
+
+    from platform_suspension.report.figures import COLOURS
+    from platform_suspension.report.tradeoff import plot_fronts
+
+    p = passive_front.points[0]
+    optimum = {"parameters": dict(p.parameters), **dict(p.objectives)}
+    fronts = {"passive": passive_front, "soft": replace(passive_front, suspension="soft", optimum=optimum),
+              "firm": replace(passive_front, suspension="firm", optimum=optimum)}
+    ax = plot_fronts(fronts, "x").axes[0]
+    colours = {line.get_label(): to_hex(line.get_color()) for line in ax.lines}
+    assert colours["passive front"] == to_hex(COLOURS["passive"])
+    for name in ("soft", "firm"):
+        assert colours[f"{name} front"] == colours[f"{name} Eq. 27 optimum"]
+        assert colours[f"{name} front"] not in {to_hex(COLOURS[k]) for k in ("passive", "skyhook", "mr")}
+    assert colours["soft front"] != colours["firm front"]

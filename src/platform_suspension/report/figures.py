@@ -15,8 +15,17 @@ from matplotlib.figure import Figure
 
 from .._io import atomic_path
 
-#: Line colours per suspension, the same in every figure.
+#: Line colours per suspension, the same in every figure ("base": the cabin floor).
 COLOURS = {"passive": "tab:blue", "skyhook": "tab:green", "mr": "tab:red", "base": "0.45"}
+#: Colours of suspensions with other names (a study file's own), none of those above.
+OTHER_COLOURS = ("tab:orange", "tab:purple", "tab:brown", "tab:pink", "tab:olive", "tab:cyan")
+
+
+def colour_of(suspension: str, order: int = 0) -> str:
+    """The colour of a suspension's lines: its own for passive, skyhook and mr; for another name
+    the `order`-th of :data:`OTHER_COLOURS` (its place among the figure's suspensions), so that all
+    its lines in a figure match."""
+    return COLOURS.get(suspension) or OTHER_COLOURS[order % len(OTHER_COLOURS)]
 
 
 def save_figure(fig: Figure, path, dpi: int = 130) -> Path:
@@ -95,14 +104,14 @@ def plot_time_histories(runs: Mapping[str, object], direction: str, window: tupl
     fig = Figure(figsize=(9.0, 6.0), layout="constrained")
     top, bottom = fig.subplots(2, 1, sharex=True)
     base_drawn = False
-    for name, run in runs.items():
+    for order, (name, run) in enumerate(runs.items()):
         t = np.asarray(run.time)
         keep = (t >= window[0]) & (t <= window[1])
         if not base_drawn:
             top.plot(t[keep], 1e3 * np.asarray(run.base_displacement)[keep], lw=0.9, ls=":",
                      color=COLOURS["base"], label="cabin floor (base)")
             base_drawn = True
-        colour = COLOURS.get(name)
+        colour = colour_of(name, order)
         top.plot(t[keep], 1e3 * np.asarray(run.displacement)[keep], lw=0.9, color=colour, label=name)
         bottom.plot(t[keep], np.asarray(run.acceleration)[keep], lw=0.7, color=colour, label=name)
     top.set_ylabel(f"platform displacement {direction} [mm]")
@@ -215,9 +224,11 @@ def plot_convergence(results: Mapping[str, object], title: str = "Optimisation c
     fig = Figure(figsize=(5.0 * len(directions), 4.0), layout="constrained")
     panels = fig.subplots(1, len(directions), squeeze=False)[0]
     for ax, direction in zip(panels, directions):
+        names = list(dict.fromkeys(s for s, _ in results))  # one colour per suspension in both panels
         for (suspension, d), result in results.items():
             if d == direction:
-                plot_history(result.history, ax, label=suspension, color=COLOURS.get(suspension))
+                colour = colour_of(suspension, names.index(suspension))
+                plot_history(result.history, ax, label=suspension, color=colour)
         ax.legend(fontsize=8)
         ax.set_title(f"direction {direction}", fontsize=10)
     fig.suptitle(title, fontsize=10)
@@ -293,10 +304,10 @@ def plot_rotation(cases, rotations: Mapping, window) -> Figure:
     fig = Figure(figsize=(9.0, 3.5), layout="constrained")
     ax = fig.subplots()
     times = {c.suspension: c.history.time for c in cases if c.history is not None}
-    for name, rotation in rotations.items():
+    for order, (name, rotation) in enumerate(rotations.items()):
         t = np.asarray(times[name])
         keep = (t >= window[0]) & (t <= window[1])
-        ax.plot(t[keep], 1e3 * np.asarray(rotation)[keep], lw=0.8, color=COLOURS.get(name), label=name)
+        ax.plot(t[keep], 1e3 * np.asarray(rotation)[keep], lw=0.8, color=colour_of(name, order), label=name)
     ax.set_xlabel("time [s]")
     ax.set_ylabel("plate yaw [mrad]")
     ax.grid(True, alpha=0.3)

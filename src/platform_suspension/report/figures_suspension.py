@@ -18,8 +18,9 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.figure import Figure
 
+from .figures import COLOURS, colour_of
+
 #: Line colours per suspension (as in :mod:`.figures`).
-COLOURS = {"passive": "tab:blue", "skyhook": "tab:green", "mr": "tab:red", "floor": "0.45"}
 #: Coherence below which an estimated transmissibility is not drawn.
 MIN_COHERENCE = 0.5
 
@@ -99,14 +100,14 @@ def plot_transmissibility(result, direction: str) -> Figure:
     """
     fig = Figure(figsize=(8.0, 5.0), layout="constrained")
     ax = fig.subplots()
-    for case in result.cases:
-        if case.direction != direction or case.history is None:
+    for order, case in enumerate(c for c in result.cases if c.direction == direction):
+        if case.history is None:
             continue
         f, mag, how = case_transmissibility(result, case)
         keep = (f >= 0.2) & (f <= 50.0)
-        ax.loglog(f[keep], mag[keep], lw=1.1, color=COLOURS.get(case.suspension),
+        ax.loglog(f[keep], mag[keep], lw=1.1, color=colour_of(case.suspension, order),
                   label=f"{case.suspension} ({how})")
-    ax.axhline(1.0, color=COLOURS["floor"], lw=0.8, ls=":", label="rigid mount (|x/u| = 1)")
+    ax.axhline(1.0, color=COLOURS["base"], lw=0.8, ls=":", label="rigid mount (|x/u| = 1)")
     ax.axvspan(0.2, max(0.2, result.record.highpass_hz), color="0.85", alpha=0.6,
                label="band removed before integration")
     ax.set_xlabel("frequency [Hz]")
@@ -154,14 +155,14 @@ def plot_optimum_histories(result, direction: str, shown_s: float = 10.0, label:
         t = np.asarray(h.time)
         keep = (t >= start - 0.5 / fs) & (t <= end + 0.5 / fs)
         idx = np.clip(np.round(t * fs).astype(int), 0, floor.acceleration.size - 1)
-        colour = COLOURS.get(case.suspension)
+        colour = colour_of(case.suspension, i)
         if i == 0:
             a_floor = np.asarray(floor.acceleration)[idx]
             w_floor = weight(a_floor, fs, weighting)
-            disp.plot(t[keep], 1e3 * np.asarray(h.base_displacement)[keep], lw=0.9, ls=":", color=COLOURS["floor"],
+            disp.plot(t[keep], 1e3 * np.asarray(h.base_displacement)[keep], lw=0.9, ls=":", color=COLOURS["base"],
                       label="cabin floor")
-            acc.plot(t[keep], a_floor[keep], lw=0.6, color=COLOURS["floor"], label="cabin floor")
-            wacc.plot(t[keep], w_floor[keep], lw=0.6, color=COLOURS["floor"],
+            acc.plot(t[keep], a_floor[keep], lw=0.6, color=COLOURS["base"], label="cabin floor")
+            wacc.plot(t[keep], w_floor[keep], lw=0.6, color=COLOURS["base"],
                       label=f"cabin floor, a_w {np.sqrt(np.mean(w_floor ** 2)):.3f} m/s$^2$")
         a = np.asarray(h.acceleration)
         w = weight(a, fs, weighting)

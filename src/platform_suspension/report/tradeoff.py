@@ -15,7 +15,7 @@ from typing import Mapping
 import numpy as np
 from matplotlib.figure import Figure
 
-from .figures import COLOURS
+from .figures import COLOURS, colour_of
 
 #: Axis labels of a front's objectives (f_disp drawn in mm, f_acc in m/s^2), by their JSON names.
 FRONT_LABELS = {"rms_relative_displacement_m": "RMS relative displacement [mm]",
@@ -75,7 +75,7 @@ def plot_fronts(fronts: Mapping[str, object], direction: str | None, title: str 
     ax = fig.subplots()
     x_key = y_key = None
     for k, (name, cf) in enumerate(fronts.items()):
-        colour = COLOURS.get(name, f"C{k}")  # a user's suspension: one colour for its front and points
+        colour = colour_of(name, k)
         F = cf.front.F
         x_key, y_key = cf.front.objectives  # (f_disp, f_acc), as the platform names them
         order = np.argsort(F[:, 0], kind="stable")
@@ -107,12 +107,12 @@ def plot_fleet(evaluation) -> Figure:
         travel = 1e3 * np.array([r.rms_relative_displacement_m for r in sel])
         bins = max(5, min(30, len(sel)))
         row[0].hist(floor, bins=bins, color=COLOURS["base"], alpha=0.5, label="floor (rigid mount)")
-        row[0].hist(a, bins=bins, color=COLOURS.get(evaluation.suspension, "tab:purple"), alpha=0.7,
+        row[0].hist(a, bins=bins, color=colour_of(evaluation.suspension), alpha=0.7,
                     label=f"platform ({evaluation.suspension})")
         row[0].set_xlabel(f"weighted RMS acceleration a_w, {d} [m/s^2]")
         row[0].set_ylabel("records")
         row[0].legend(fontsize=8)
-        row[1].hist(travel, bins=bins, color=COLOURS.get(evaluation.suspension, "tab:purple"), alpha=0.7)
+        row[1].hist(travel, bins=bins, color=colour_of(evaluation.suspension), alpha=0.7)
         row[1].set_xlabel(f"RMS relative displacement, {d} [mm]")
         for ax in row:
             ax.grid(True, alpha=0.3)
