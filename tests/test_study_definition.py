@@ -135,3 +135,14 @@ def test_missing_or_broken_file(tmp_path):
     empty.write_text("")
     with pytest.raises(InputError, match=r"missing \[study\]"):
         load_study(empty)
+
+
+def test_a_packaged_studys_name_works_where_a_path_is_given(tmp_path, monkeypatch):
+    # The commands pass --study as a path: a packaged study's name still names it, unless a file
+    # of that name exists, which is then read (the user's file wins).
+    monkeypatch.chdir(tmp_path)
+    plate = load_study(Path("plate-3dof"))
+    assert plate.platform_name == "plate-3dof" and plate.packaged
+    (tmp_path / "plate-3dof").write_text(paper_study_file("two-unit").read_text())
+    mine = load_study(Path("plate-3dof"))
+    assert mine.platform_name == "two-unit" and not mine.packaged

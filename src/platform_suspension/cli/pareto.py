@@ -18,7 +18,8 @@ from .tradeoff_options import interval_option, parse_intervals, scheduler_option
               help="Platform unit of a two-unit study (required there); a plate study's front is over x and y "
                    "together, so it takes none.")
 @click.option("--study", "study_path", type=click.Path(dir_okay=False, path_type=Path), default=None,
-              metavar="FILE.toml", help="Study file (default the paper's two-unit study).")
+              metavar="FILE.toml", help="Study file, or a packaged study's name (two-unit, plate-3dof); default "
+                                        "the paper's two-unit study.")
 @click.option("--excitation", type=click.Path(dir_okay=False, path_type=Path), default=None, metavar="RECORD",
               help="Acceleration record; default the study's.")
 @record_options

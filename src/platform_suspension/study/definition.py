@@ -269,7 +269,8 @@ def load_study(path=None) -> StudyDefinition:
     Parameters
     ----------
     path : str or os.PathLike, optional
-        A study TOML file, or the name of a packaged study (``"two-unit"``, ``"plate-3dof"``).
+        A study TOML file, or the name of a packaged study (``"two-unit"``, ``"plate-3dof"``;
+        a file of that name, where one exists, is read instead).
 
     Returns
     -------
@@ -284,8 +285,8 @@ def load_study(path=None) -> StudyDefinition:
     """
     if path is None:
         p = paper_study_file("two-unit")
-    elif isinstance(path, str) and path in PAPER_STUDIES:
-        p = paper_study_file(path)
+    elif os.fspath(path) in PAPER_STUDIES and not Path(os.fspath(path)).exists():
+        p = paper_study_file(os.fspath(path))
     else:
         p = Path(os.fspath(path))
     if not p.is_file():
