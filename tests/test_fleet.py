@@ -152,6 +152,17 @@ def test_unknown_scheduler_is_one_line(fleet_dir, capsys):
     assert exc.value.code == 2 and "unknown scheduler" in capsys.readouterr().err
 
 
+def test_a_plate_study_is_refused_in_one_line(fleet_dir, small_study, capsys):
+    # A fleet runs a two-unit study's per-direction units; a plate study has no unit masses
+    # (its mass is the plate's), which reached the unit model as None (a TypeError traceback).
+    plate = str(small_study("plate-3dof"))
+    for argv in (["evaluate", "--param", "k=3500", "--param", "c=1000"], ["optimise", "--direction", "x"]):
+        with pytest.raises(SystemExit) as exc:
+            main(["fleet", argv[0], str(fleet_dir), "--suspension", "passive", "--study", plate] + argv[1:])
+        err = capsys.readouterr().err
+        assert exc.value.code == 2 and err.count("\n") == 1 and "two-unit study" in err, err
+
+
 def test_dask_cluster_gives_bit_identical_rows(fleet_dir):
     pytest.importorskip("distributed")
     from platform_suspension.study.pareto import case_problem

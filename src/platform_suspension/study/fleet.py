@@ -87,8 +87,16 @@ def record_window(record, start_s: float | None, duration_s: float | None) -> tu
     return float(start), float(duration)
 
 
+def check_two_unit(study) -> None:
+    """A fleet runs the per-direction units of a two-unit study: a one-line error for another."""
+    if study.platform_name != "two-unit":
+        raise InputError(f"a fleet runs the units of a two-unit study; {study.name!r} is a {study.platform_name} "
+                         "study; give a two-unit study with --study")
+
+
 def fleet_case(study, suspension: str, direction: str, params: Mapping[str, float] | None = None):
     """The study's case, checked against the design `params` (every design variable, no other)."""
+    check_two_unit(study)
     case = study.case(suspension, direction)
     if params is not None:
         names = [v.name for v in case.variables]
@@ -436,7 +444,9 @@ def optimise_fleet(source, suspension: str, direction: str, *, study=None, aggre
 
     if aggregate_by not in AGGREGATES:
         raise InputError(f"unknown aggregate {aggregate_by!r}; choose {', '.join(AGGREGATES)}")
-    study = with_intervals(load_study() if study is None else study, suspension, direction, intervals)
+    study = load_study() if study is None else study
+    check_two_unit(study)
+    study = with_intervals(study, suspension, direction, intervals)
     case = fleet_case(study, suspension, direction)
     files = [Path(p) for p in source] if isinstance(source, (list, tuple)) else record_files(source)
     bases, tasks, stubs, skipped = [], [], [], []
