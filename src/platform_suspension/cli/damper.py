@@ -125,7 +125,8 @@ def predict(parameter_set: str, record: Path, out: Path, json_path: Path | None,
 @click.option("--validate", "validate", multiple=True, type=click.Path(dir_okay=False, path_type=Path),
               metavar="RECORD", help="Validation record (repeatable); evaluated, not fitted.")
 @click.option("--train-fraction", type=float, default=0.6, show_default=True,
-              help="Share of each training record fitted (from its start); the rest is held out for validation, as the record's continuation.")
+              help="Share of each training record fitted (from its start); the rest is held out for validation, "
+                   "as the record's continuation.")
 @click.option("--seed", type=int, default=0, show_default=True, help="Seed of the global search.")
 @click.option("--no-delay", is_flag=True, help="Do not fit a command delay.")
 @click.option("--maxiter", type=int, default=40, show_default=True, help="Generations of the global search.")

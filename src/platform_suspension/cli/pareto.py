@@ -48,7 +48,7 @@ def pareto(suspension, direction, study_path, excitation, fs, units, columns, in
     from .._io import atomic_dir, check_output_dir, check_output_path, write_json_atomic
     from ..report.tradeoff import FrontBars
     from ..study import load_excitation, load_study
-    from ..study.pareto import front_cases, pareto_case
+    from ..study.pareto import check_scheduler, front_cases, pareto_case
     from ..study.scheduler import make_scheduler
 
     if json_path is not None:
@@ -66,8 +66,7 @@ def pareto(suspension, direction, study_path, excitation, fs, units, columns, in
         names = (suspension,)
     for name in names:
         front_cases(study, name, direction)  # a one-line error before any front is computed
-    if direction is None and scheduler not in (None, "local"):  # before a cluster starts
-        raise InputError(f"a {study.platform_name} front runs in this process; drop --scheduler or give local")
+    check_scheduler(study, scheduler in (None, "local"))  # before a cluster starts
     if excitation is None:
         given = [n for n, v in (("--fs", fs), ("--units", units), ("--columns", columns)) if v is not None]
         if given:

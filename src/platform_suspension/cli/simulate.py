@@ -62,17 +62,16 @@ def _build(kind: str, direction: str, params: dict[str, float], parameter_set: s
         return Passive(params["k"], params["c"])
     if kind == "skyhook":
         return Skyhook(params["k"], params["c_sky"])
+    kwargs = {key: params[key] for key in _OPTIONAL["mr"] if key in params}
     if parameter_set is not None:
         from ..models import load_parameter_set
 
         # The set names its model: a LuGre set is simulated as LuGre dampers in either direction.
-        cls = MRLuGre if load_parameter_set(parameter_set).model == "lugre" else MRBoucWen
+        kwargs["parameter_set"] = load_parameter_set(parameter_set)
+        cls = MRLuGre if kwargs["parameter_set"].model == "lugre" else MRBoucWen
     else:
         # The study's MR units: one Bouc-Wen damper in x, two LuGre dampers in y (SPEC 3).
         cls = MRBoucWen if direction == "x" else MRLuGre
-    kwargs = {key: params[key] for key in _OPTIONAL["mr"] if key in params}
-    if parameter_set is not None:
-        kwargs["parameter_set"] = parameter_set
     return cls(params["k"], params["command"], **kwargs)
 
 

@@ -54,7 +54,7 @@ import numpy as np
 
 from ..errors import InputError
 from ..models.parameter_sets import MODEL_PARAMETERS, SCALED_PARAMETERS, DamperParameterSet, load_parameter_set
-from ..simulation.stroke import damper_force_response, damper_vector, normalised_rms_error
+from ..simulation.stroke import damper_force_response, damper_vector, normalised_rms_error, rms_error
 from ..simulation.stroke import bouc_wen_command_stroke, lugre_command_stroke
 
 #: Default start set per model.
@@ -319,8 +319,8 @@ def _predicted_forces(pset, tests, training, held_out, validation) -> list[np.nd
 
 
 def _errors(forces, tests, roles) -> list[RecordError]:
-    return [RecordError(t.name, role, normalised_rms_error(f, t.force), float(np.sqrt(np.mean((f - t.force) ** 2))),
-                        t.n_samples, t.duration_s) for f, t, role in zip(forces, tests, roles)]
+    return [RecordError(t.name, role, normalised_rms_error(f, t.force), rms_error(f, t.force), t.n_samples,
+                        t.duration_s) for f, t, role in zip(forces, tests, roles)]
 
 
 def identify_damper(tests, *, model: str = "bouc-wen", start_from=None, validation=(), train_fraction: float = 0.6,
@@ -593,8 +593,8 @@ def identified_set_text(result: IdentificationResult, *, name: str, command_line
         f"# Written by: {command_line}",
         "# Rerun that command to reproduce it (deterministic for the seed).",
         f"# Fitted on the first {100 * s['train_fraction']:g} % of each training record"
-        + (f"; the last {100 * (1 - s['train_fraction']):g} % is held out for validation (as the record's continuation)." if s["train_fraction"] < 1
-           else "."),
+        + (f"; the last {100 * (1 - s['train_fraction']):g} % is held out for validation (as the record's "
+           "continuation)." if s["train_fraction"] < 1 else "."),
         "# Errors: RMS of the force error / standard deviation of the measured force, at 20 kHz integration.",
     ]
     for e in result.errors:
@@ -633,7 +633,8 @@ def identified_set_text(result: IdentificationResult, *, name: str, command_line
         f"elapsed_s = {_toml(round(result.elapsed_s, 1))}",
         "",
         "[identification.bounds]",
-        "# Searched quantity = [lower, upper]; beta_ratio = beta / gamma, preload = k1 x0 [N], tau = 1 / eta [s] (0: no filter).",
+        "# Searched quantity = [lower, upper]; beta_ratio = beta / gamma, preload = k1 x0 [N].",
+        "# tau = 1 / eta [s], the command filter's time constant (0: no filter).",
     ]
     for v in result.variables:
         lines.append(f"{v.name} = {_toml([float(v.lower), float(v.upper)])}  # {'log' if v.log else 'linear'}, start {v.start:.6g}")

@@ -223,8 +223,8 @@ def plot_convergence(results: Mapping[str, object], title: str = "Optimisation c
     directions = sorted({d for _, d in results})
     fig = Figure(figsize=(5.0 * len(directions), 4.0), layout="constrained")
     panels = fig.subplots(1, len(directions), squeeze=False)[0]
+    names = list(dict.fromkeys(s for s, _ in results))  # one colour per suspension in both panels
     for ax, direction in zip(panels, directions):
-        names = list(dict.fromkeys(s for s, _ in results))  # one colour per suspension in both panels
         for (suspension, d), result in results.items():
             if d == direction:
                 colour = colour_of(suspension, names.index(suspension))

@@ -288,8 +288,7 @@ class DamperForceResponse:
 
     def rms_error(self, measured) -> float:
         """RMS of the force error, ``sqrt(mean((F_model - F_measured)^2))`` [N]."""
-        measured = _force_like(measured, self.force.size)
-        return float(np.sqrt(np.mean((self.force - measured) ** 2)))
+        return rms_error(self.force, _force_like(measured, self.force.size))
 
     def normalised_rms_error(self, measured) -> float:
         """RMS force error divided by the standard deviation of the measured force [-]."""
@@ -303,6 +302,11 @@ def _force_like(measured, n: int) -> np.ndarray:
         raise InputError(f"measured force must have {n} samples like the prediction, got shape {measured.shape}; "
                          "give the record's force column")
     return measured
+
+
+def rms_error(predicted, measured) -> float:
+    """RMS error of a force prediction, ``sqrt(mean((F_pred - F_meas)^2))`` [N]."""
+    return float(np.sqrt(np.mean((np.asarray(predicted, dtype=float) - np.asarray(measured, dtype=float)) ** 2)))
 
 
 def normalised_rms_error(predicted, measured) -> float:

@@ -113,6 +113,13 @@ def with_intervals(study, suspension: str, direction: str | None, intervals: Map
     return study
 
 
+def check_scheduler(study, in_process: bool) -> None:
+    """A plate front runs in this process (the cluster's tasks are the two-unit's): a one-line
+    error when another scheduler is asked for."""
+    if _joint(study) and not in_process:
+        raise InputError(f"a {study.platform_name} front runs in this process; drop --scheduler or give local")
+
+
 def front_cases(study, suspension: str, direction: str | None) -> tuple:
     """The cases of one front: the suspension in `direction` (two-unit) or in every direction
     (plate, `direction` None); a one-line InputError when the study has no such front."""
@@ -143,9 +150,9 @@ def case_problem(study, suspension: str, direction: str | None, record, schedule
     platform = study.platform
     base_problem = platform.problem(study, OptimisationUnit(suspension, cases), record)
     scheduled = None
-    if _joint(study) and not (scheduler is None or isinstance(scheduler, LocalScheduler)):
-        raise InputError(f"a {study.platform_name} front runs in this process; drop --scheduler or give local")
-    if scheduler is None or isinstance(scheduler, LocalScheduler):
+    in_process = scheduler is None or isinstance(scheduler, LocalScheduler)
+    check_scheduler(study, in_process)
+    if in_process:
         def evaluate(X):
             F = base_problem.evaluate(X)
             return np.column_stack([F[:, 1], F[:, 0]])
@@ -226,7 +233,8 @@ def pareto_case(study, suspension: str, direction: str | None, record, *, interv
     if with_optimum:
         from .driver import optimise
 
-        res = optimise(study, OptimisationUnit(suspension, front_cases(study, suspension, direction)), record, seed=seed)
+        unit = OptimisationUnit(suspension, front_cases(study, suspension, direction))
+        res = optimise(study, unit, record, seed=seed)
         disp, acc = front_objectives(study)
         optimum = MappingProxyType({"parameters": dict(res.parameters), disp: float(res.objectives["f_disp"]),
                                     acc: float(res.objectives["f_acc"])})
