@@ -3,7 +3,10 @@
 Times, on the embedded cabin record and the study's 20 s window: one run of each suspension
 type, a batch of one differential-evolution generation (40 candidates, numba threads over
 the candidates), the SciPy reference against the compiled kernel on one second, and with
-``--reproduce`` the plate's three joint optimisations from scratch.
+``--reproduce`` the plate's three joint optimisations from scratch and, in the same process, the
+two-unit study's six: their ratio (target: at most 5) beside the ratio of the work the two
+searches do (designs times dampers evaluated per design), which no kernel can beat at a plate
+damper-step no cheaper than a unit's.
 
     python benchmarks/bench_plate.py [--seed N] [--reproduce]
 """
@@ -13,6 +16,7 @@ from __future__ import annotations
 import argparse
 import os
 import time
+from dataclasses import replace
 
 
 def main() -> None:
@@ -28,7 +32,7 @@ def main() -> None:
     from platform_suspension.errors import SimulationError
     from platform_suspension.simulation.plate import simulate_plate, simulate_plate_batch
     from platform_suspension.simulation.reference_plate import simulate_plate_reference
-    from platform_suspension.study import default_record, load_study, run_study
+    from platform_suspension.study import default_record, load_study
 
     t0 = time.perf_counter()
     d = load_study("plate-3dof")
@@ -65,12 +69,32 @@ def main() -> None:
               f"batch of 40 {batch:5.2f} s ({40 / batch:6.1f} designs/s); {reference_text}")
 
     if args.reproduce:
-        t = time.perf_counter()
-        result = run_study(d, seed=args.seed, compare=False)
-        dt = time.perf_counter() - t
-        evaluations = sum(c.optimization.nfev for c in result.cases if c.direction == "x")
-        print(f"plate reproduction (three joint optimisations): {dt:.1f} s wall, {evaluations} designs")
+        two_unit = load_study("two-unit")
+        short = replace(two_unit, integration_time_s=2.0)
+        for unit in short.platform.units(short):  # load the unit's kernels before its clock starts
+            problem = short.platform.problem(short, unit, record)
+            problem.evaluate(problem.midpoint[None, :])
+        plate_s, plate_designs = _timed_study(d, args.seed)
+        unit_s, unit_designs = _timed_study(two_unit, args.seed)
+        dampers = len(templates["passive"].geometry.dampers)
+        work = plate_designs * dampers / unit_designs
+        print(f"plate ({d.name}): {plate_s:.1f} s wall, {plate_designs} designs of {dampers} dampers; "
+              f"two-unit: {unit_s:.1f} s wall, {unit_designs} designs of 1 damper")
+        print(f"plate / two-unit: {plate_s / unit_s:.1f} x the time (target at most 5), "
+              f"{work:.1f} x the damper evaluations (designs x dampers), so a plate damper evaluation "
+              f"costs {plate_s / unit_s / work:.2f} x a unit's")
 
+
+def _timed_study(study, seed):
+    """Wall time [s] of a study's optimisations from scratch, and the designs they evaluated."""
+    from platform_suspension.study import run_study
+
+    t = time.perf_counter()
+    result = run_study(study, seed=seed, compare=False)
+    elapsed = time.perf_counter() - t
+    # A plate case is one joint search over x and y, reported in both directions: count x.
+    joint = study.platform_name == "plate-3dof"
+    return elapsed, sum(c.optimization.nfev for c in result.cases if not joint or c.direction == "x")
 
 if __name__ == "__main__":
     main()
