@@ -128,3 +128,23 @@ def test_evaluate_fs_without_record_is_refused(capsys):
     code, _, err = _run(["evaluate", "--fs", "400"], capsys)
     assert code == 2
     assert err.startswith("error: --fs applies to a record file")
+
+
+def test_a_channel_that_measured_nothing_is_named_and_has_no_crest_factor(write_record, tmp_path, capsys):
+    # A stuck z channel reading gravity: equal samples are no vibration, whatever their value
+    # (removing the mean of 12000 samples of 9.807 leaves rounding residue, 2e-15 m/s^2, as for many values).
+    rec = _record()
+    stuck = from_arrays(FS, x=rec.axis("x").acceleration, y=rec.axis("y").acceleration,
+                        z=np.full(rec.axis("x").acceleration.size, 9.807), name="stuck z")
+    out_json = tmp_path / "evaluation.json"
+    code, out, err = _run(["evaluate", str(write_record(stuck)), "--json", str(out_json)], capsys)
+    assert code == 0, err
+    z_row = next(line for line in out.splitlines() if line.split()[:2] == ["z", "Wk"])
+    assert z_row.split()[2:6] == ["0.0000", "0.0000", "0.0000", "-"]
+    assert "note: axis z: every sample in the window has the same value" in out
+    assert "axis x: every sample" not in out
+    data = json.loads(out_json.read_text())
+    assert data["axes"]["z"]["constant"] is True and data["axes"]["x"]["constant"] is False
+    assert data["axes"]["z"]["a_w"] == 0.0 and data["axes"]["z"]["mean_removed_m_s2"] == 9.807
+    # a_v is that of the two measuring axes (Eq. 30, k = 1).
+    assert data["a_v"] == pytest.approx(np.hypot(data["axes"]["x"]["a_w"], data["axes"]["y"]["a_w"]), rel=1e-12)

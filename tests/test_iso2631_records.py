@@ -185,3 +185,14 @@ def test_modules_are_small_and_import_no_private_names():
                     assert not private, f"{path.name} imports {private} from {node.module}"
             if isinstance(node, ast.Import):
                 assert not any("excitation" in a.name for a in node.names), path.name
+
+
+def test_equal_samples_are_no_vibration_and_one_different_sample_is():
+    flat = np.full(4000, 9.80665)
+    r = evaluate_axis(flat, FS, "Wk")
+    assert r.constant and r.a_w == 0.0 and r.mtvv == 0.0 and r.vdv == 0.0 and r.crest_factor == 0.0
+    assert r.mean_removed_m_s2 == 9.80665 and r.trend_removed_m_s3 == 0.0
+    bumped = flat.copy()
+    bumped[2000] += 1.0
+    r = evaluate_axis(bumped, FS, "Wk")
+    assert not r.constant and r.a_w > 0.0 and r.crest_factor > 1.0

@@ -146,3 +146,14 @@ def test_plate_needs_x_and_y(small_plate):
     _, (path, _) = small_plate
     with pytest.raises(InputError, match="has no y axis"):
         run_study(path, from_arrays(400.0, x=np.zeros(4000)))
+
+
+def test_the_run_line_counts_joint_optimisations_and_comparison_runs(small_plate):
+    from platform_suspension.cli.outputs import optimised_line
+
+    result, _ = small_plate
+    # Six cases (three suspensions, two directions), optimised jointly: three searches.
+    assert optimised_line([result], [], 12.3) == (
+        "optimised 6 cases of plate-3dof in 3 joint optimisations (x and y together) in 12.3 s")
+    assert optimised_line([result], [("two-unit", 6)], 1.0).endswith(
+        "(x and y together), 6 cases of two-unit for the comparison in 1.0 s")

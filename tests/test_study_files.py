@@ -66,6 +66,7 @@ def test_a_users_study_runs_end_to_end_and_borrows_no_paper_values(tmp_path, cap
     code, out, err = run(["study", "run", str(study), "--json", str(tmp_path / "r.json"), "--out", str(out_dir),
                           "--seed", "2", "--quiet"], capsys)
     assert code == 0, err
+    assert "optimised 2 cases of loader-seat in " in out
     doc = json.loads((tmp_path / "r.json").read_text())
     assert doc["variant"] == "loader-seat" and doc["weight"] == 0.8 and doc["integration_time_s"] == 4
     assert [(c["suspension"], c["direction"]) for c in doc["cases"]] == [("passive", "x"), ("mr", "x")]

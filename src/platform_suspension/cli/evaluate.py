@@ -75,6 +75,12 @@ def evaluate(record: Path | None, fs: float | None, units: str | None, columns: 
         f"(comfort multiplying factors k = 1, axes {', '.join(result.axes)}): [bold]{result.comfort}[/bold]"
     )
     for axis, r in result.axes.items():
+        if r.constant:
+            console.print(
+                f"note: axis {axis}: every sample in the window has the same value, so it measured no vibration"
+                f" (a disconnected, stuck or saturated channel?); a_v is then that of the other axes: check "
+                f"the sensor"
+            )
         if r.crest_factor > BASIC_METHOD_CREST_FACTOR:
             console.print(
                 f"note: axis {axis}: crest factor {r.crest_factor:.1f} > 9, the basic RMS method may "
@@ -139,6 +145,8 @@ def _axis_table(result):
     table.add_column("crest factor", justify="right", no_wrap=True)
     table.add_column(Text("mean\nremoved\n[m/s^2]"), justify="right", no_wrap=True)
     for axis, r in result.axes.items():
-        table.add_row(axis, r.weighting, f"{r.a_w:.4f}", f"{r.mtvv:.4f}", f"{r.vdv:.4f}", f"{r.crest_factor:.2f}",
+        # The crest factor of a channel that measured nothing is undefined (peak and RMS are 0).
+        crest = "-" if r.constant else f"{r.crest_factor:.2f}"
+        table.add_row(axis, r.weighting, f"{r.a_w:.4f}", f"{r.mtvv:.4f}", f"{r.vdv:.4f}", crest,
                       f"{r.mean_removed_m_s2:.4f}")
     return table

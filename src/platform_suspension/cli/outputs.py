@@ -79,8 +79,14 @@ def run_and_report(studies, *, record=None, out_dir=None, json_file=None, seed: 
         warnings.simplefilter("always")
         prepared = [prepare(s, record, start=start, duration=duration, highpass=highpass, intervals=intervals,
                             record_options=record_options) for s in studies]
+        compared = []  # studies run again only for a comparison: (name, cases)
         for definition, rec in prepared:
             compare = None
+            if definition.compare_with is not None and definition.compare_with not in by_path:
+                from ..study import load_study
+
+                other = load_study(definition.compare_with)
+                compared.append((other.name, len(other.cases)))
             if definition.compare_with is not None and definition.compare_with in by_path:
                 compare = by_path[definition.compare_with]  # reuse the finished study instead of running it again
             result = _run(definition, rec, seed, progress, compare)
@@ -95,7 +101,7 @@ def run_and_report(studies, *, record=None, out_dir=None, json_file=None, seed: 
     for note in dict.fromkeys(" ".join(str(w.message).split()) for w in caught
                               if issubclass(w.category, (UserWarning, RuntimeWarning))):
         click.echo(f"warning: {note}", err=True)
-    click.echo(f"optimised {sum(len(r.cases) for r in results)} cases in {elapsed:.1f} s")
+    click.echo(optimised_line(results, compared, elapsed))
     for path in written:
         click.echo(f"  wrote {path}")
     if out_dir is not None:
@@ -104,6 +110,18 @@ def run_and_report(studies, *, record=None, out_dir=None, json_file=None, seed: 
         click.echo(f"JSON written to {json_file}")
     sys.stdout.flush()
     return results
+
+
+def optimised_line(results, compared, elapsed: float) -> str:
+    """What was optimised: each study's cases (and, where fewer, its joint optimisations), then
+    the studies run again for a comparison only."""
+    parts = []
+    for r in results:
+        searches = len(r.study.platform.units(r.study))
+        joint = "" if searches == len(r.cases) else f" in {searches} joint optimisations (x and y together)"
+        parts.append(f"{len(r.cases)} cases of {r.variant}{joint}")
+    parts += [f"{n} cases of {name} for the comparison" for name, n in compared]
+    return f"optimised {', '.join(parts)} in {elapsed:.1f} s"
 
 
 def _run(definition, record, seed, progress, compare):

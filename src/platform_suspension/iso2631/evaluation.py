@@ -172,6 +172,10 @@ class AxisEvaluation:
     trend_removed_m_s3 : float
         Slope of the linear trend removed before weighting [m/s^3] (0 unless detrended
         linearly).
+    constant : bool
+        Every raw sample of the axis is the same: it measured no vibration (a disconnected,
+        stuck or saturated channel); a_w, MTVV and VDV are 0 and the crest factor, 0 by
+        convention, is undefined.
     """
 
     weighting: str
@@ -183,6 +187,7 @@ class AxisEvaluation:
     duration_s: float
     mean_removed_m_s2: float = 0.0
     trend_removed_m_s3: float = 0.0
+    constant: bool = False
 
     @property
     def basic_method_sufficient(self) -> bool:
@@ -199,6 +204,7 @@ class AxisEvaluation:
             "peak": self.peak,
             "mean_removed_m_s2": self.mean_removed_m_s2,
             "trend_removed_m_s3": self.trend_removed_m_s3,
+            "constant": self.constant,
         }
 
 
@@ -232,8 +238,15 @@ def evaluate_axis(signal, fs: float, weighting: str, *, detrend_method: str = "l
         raise InputError(f"one axis must be a 1-D array of samples, got shape {x.shape}")
     fs = sampling_rate(fs)
     name = get_weighting(weighting).name
+    constant = bool(x.size > 0 and np.min(x) == np.max(x))
     clean = detrend(x, fs, detrend_method)
-    a_w = weight(clean.signal, fs, name)
+    removed = detrend_method != "none"
+    signal, slope = clean.signal, clean.slope
+    if constant and removed:
+        # The line fitted to equal samples can leave rounding residue (1e-16 of the value),
+        # which the weighting would report as vibration with a meaningless crest factor.
+        signal, slope = np.zeros_like(signal), 0.0
+    a_w = weight(signal, fs, name)
     return AxisEvaluation(
         weighting=name,
         a_w=rms(a_w),
@@ -242,8 +255,9 @@ def evaluate_axis(signal, fs: float, weighting: str, *, detrend_method: str = "l
         crest_factor=crest_factor(a_w),
         peak=float(np.max(np.abs(a_w))),
         duration_s=x.size / fs,
-        mean_removed_m_s2=clean.mean if detrend_method != "none" else 0.0,
-        trend_removed_m_s3=clean.slope,
+        mean_removed_m_s2=(float(x[0]) if constant else clean.mean) if removed else 0.0,
+        trend_removed_m_s3=slope,
+        constant=constant,
     )
 
 
