@@ -190,3 +190,17 @@ def test_dask_cluster_gives_bit_identical_rows(fleet_dir):
     assert dask_ev.rows == local_ev.rows
     assert dask_opt.rows == local_opt.rows and dict(dask_opt.parameters) == dict(local_opt.parameters)
     np.testing.assert_array_equal(F_dask, p_local.evaluate(X))
+
+
+def test_a_fleet_optimum_over_a_command_interval_beyond_the_sets_range_warns_once(fleet_dir):
+    import warnings
+
+    from platform_suspension.models import CommandRangeWarning
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        optimise_fleet(str(fleet_dir / "run*.csv"), "mr", "x", intervals={"command": (0.0, 3.0)}, duration_s=4.0,
+                       seed=1)
+    texts = [str(w.message) for w in caught if issubclass(w.category, CommandRangeWarning)]
+    assert texts == [texts[0]] and texts[0].startswith(
+        "mr x: command interval [0, 3] V reaches 0.75 V (33.3 %) above the range 0-2.25 V"), texts

@@ -263,3 +263,13 @@ def test_a_users_suspension_keeps_one_colour_and_none_of_the_papers(passive_fron
         assert colours[f"{name} front"] == colours[f"{name} Eq. 27 optimum"]
         assert colours[f"{name} front"] not in {to_hex(COLOURS[k]) for k in ("passive", "skyhook", "mr")}
     assert colours["soft front"] != colours["firm front"]
+
+
+def test_a_front_over_a_command_interval_beyond_the_sets_range_warns_once(small_study, capsys):
+    with pytest.raises(SystemExit) as exc:
+        main(["pareto", "--suspension", "mr", "--direction", "x", "--study", str(small_study("two-unit")),
+              "--interval", "command=0:9", "--population", "8", "--generations", "2"])
+    assert exc.value.code == 0
+    err = capsys.readouterr().err
+    assert err.count("above the range") == 1 and "candidates command" not in err, err
+    assert err.startswith("warning: mr x: command interval [0, 9] V reaches 6.75 V (300.0 %) above the range 0-2.25 V")

@@ -169,3 +169,20 @@ def test_paper_values_appear_only_for_the_packaged_study_on_its_default_record(t
     assert with_paper.paper is not None and with_paper.to_dict()["cases"][0]["paper"]["k"] == 4119.7
     other = run_study(quick, excavator_cabin(duration_s=6.0))
     assert other.paper is None and "paper" not in json.dumps(other.to_dict())
+
+
+def test_a_command_interval_beyond_the_damper_sets_range_is_warned_of_once(small_study, tmp_path, capsys):
+    # The Spencer set was identified over 0-2.25 V: [0, 9] V reaches 6.75 V (300 %) above it.
+    path = small_study("two-unit")
+    text = path.read_text()
+    assert text.count("command = [0.0, 2.25]") == 1
+    path.write_text(text.replace("command = [0.0, 2.25]", "command = [0.0, 9.0]"))
+    code, out, err = run(["study", "run", str(path), "--json", str(tmp_path / "r.json"), "--quiet"], capsys)
+    assert code == 0, err
+    lines = [line for line in (out + err).splitlines() if "above the range" in line or "candidates command" in line]
+    assert len(lines) == 1, lines  # not one per batch of candidates, nor the template's own notice
+    assert lines[0].startswith("warning: mr x: command interval [0, 9] V reaches 6.75 V (300.0 %) above the range "
+                               "0-2.25 V parameter set 'spencer_1997_sd1000_calibrated'")
+    assert ".py:" not in err and "Warning:" not in err
+    doc = json.loads((tmp_path / "r.json").read_text())
+    assert any(w.startswith("mr x: command interval [0, 9] V") for w in doc["warnings"])

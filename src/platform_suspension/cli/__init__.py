@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import importlib
 import sys
+import warnings
 
 import click
 
@@ -51,10 +52,17 @@ def cli() -> None:
     """Simulate, evaluate (ISO 2631-1) and optimise operator-platform suspensions."""
 
 
+def _one_line_warning(message, category, filename, lineno, file=None, line=None) -> None:
+    click.echo(f"warning: {' '.join(str(message).split())}", err=True)
+
+
 def main(argv: list[str] | None = None) -> None:
     """Console entry point: user errors become one line on stderr and exit status 2."""
     try:
-        rc = cli.main(args=argv, prog_name="platform-suspension", standalone_mode=False)
+        with warnings.catch_warnings():
+            # A warning no command collects is still one line, without the source line that issued it.
+            warnings.showwarning = _one_line_warning
+            rc = cli.main(args=argv, prog_name="platform-suspension", standalone_mode=False)
     except (InputError, SimulationError) as exc:
         click.echo(f"error: {exc}", err=True)
         sys.exit(2)

@@ -243,10 +243,20 @@ def unit_template(case: SuspensionCase, k_factor: float = 1.0):
 
 
 def check_templates(study, where: str = "study") -> None:
-    """Build every case's model once, so a damper set that does not fit its model fails at load time."""
+    """Build every case's model once, so a damper set that does not fit its model fails at load time.
+
+    The model's notice of a command above its set's range (the interval's midpoint) is not
+    repeated here: a finished study warns of the interval itself.
+    """
+    import warnings
+
+    from ..models import CommandRangeWarning
+
     for case in study.cases:
         try:
-            unit_template(case)
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", CommandRangeWarning)
+                unit_template(case)
         except InputError as exc:
             raise InputError(f"{where}: [suspensions.{case.suspension}.{case.direction}]: {exc}") from None
 

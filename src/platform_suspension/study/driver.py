@@ -23,7 +23,7 @@ from .definition import StudyDefinition, load_study
 from .paper import paper_view
 from ..simulation.floor import floor_reference
 from .results import CaseResult, StudyResult, TotalValue, excitation_summary
-from .warnings import study_warnings
+from .warnings import candidates_within_intervals, study_warnings
 
 
 def default_record():
@@ -56,9 +56,9 @@ def with_highpass(record, highpass_hz: float):
 
 def optimise(study: StudyDefinition, unit, record, *, seed: int = 0, progress=None):
     """Optimise one optimisation unit of a study (Eq. 27) from scratch; return the OptimizationResult."""
-    problem = study.platform.problem(study, unit, record)
     bar = progress(unit.label, study.termination.max_generations) if progress else contextlib.nullcontext(None)
-    with bar as callback:
+    with bar as callback, candidates_within_intervals():
+        problem = study.platform.problem(study, unit, record)
         return minimize(problem, study.algorithm, study.termination, scalarization=WeightedSum(study.weight),
                         seed=seed, callback=callback)
 
@@ -119,8 +119,11 @@ def run_study(study, record=None, *, seed: int = 0, progress=None, compare=None)
         raise InputError(f"excitation {record.name!r} has no {', '.join(missing)} axis; the study "
                          f"{study.name!r} needs {', '.join(dict.fromkeys(platform.record_axes(study)))}")
 
-    runs = [platform.run_optimum(study, unit, record, optimise(study, unit, record, seed=seed, progress=progress))
-            for unit in platform.units(study)]
+    runs = []
+    for unit in platform.units(study):
+        optimum = optimise(study, unit, record, seed=seed, progress=progress)
+        with candidates_within_intervals():
+            runs.append(platform.run_optimum(study, unit, record, optimum))
 
     outcomes = {(o.case.suspension, o.case.direction): o for run in runs for o in run.cases}
     floors = {d: floor_reference(record, study.directions[d].record_axis, study.window_start_s,

@@ -6,13 +6,20 @@
 * A semi-active (skyhook) or MR case with a higher weighted acceleration than passive in the
   same direction: for an MR damper its size (force range) does not suit the platform
   (``platform-suspension damper sizing``); for a skyhook its interval.
+* An MR command interval reaching above the command range its damper set was identified over:
+  the model extrapolates there (one warning per case, not one per candidate design).
 * A high-pass that removed more than 20 % of the floor's weighted vibration over the window
   (:class:`~platform_suspension.simulation.floor.FloorReference`).
 """
 
 from __future__ import annotations
 
+import contextlib
+import warnings
+
+from ..models import CommandRangeWarning
 from ..platforms import MR_MODELS
+from ..platforms.base import unit_template
 
 #: What a user can do about an optimum on a bound.
 _WIDEN = ("widen the interval: --interval {s}.{v}=LO:HI (reproduce, study run) or {v} = [lo, hi] in "
@@ -35,6 +42,39 @@ def bound_warnings(case) -> list[str]:
                       "may serve better, see `platform-suspension damper sizing`)"
                       if name == "command" and side == "upper" else ""))
     return out
+
+
+def command_range_warning(case) -> str | None:
+    """A warning when an MR case's command interval (a SuspensionCase of a study) reaches above
+    the command range of its damper set, else None."""
+    if case.model not in MR_MODELS:
+        return None
+    interval = next((v for v in case.variables if v.name == "command"), None)
+    if interval is None:
+        return None
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CommandRangeWarning)  # the template's own notice: this one replaces it
+        pset = unit_template(case).parameter_set
+    lo, hi = pset.command_range
+    if not interval.upper > hi:
+        return None
+    excess = interval.upper - hi
+    unit = pset.command_unit
+    return (f"{case.suspension} {case.direction}: command interval [{interval.lower:g}, {interval.upper:g}] {unit} "
+            f"reaches {excess:g} {unit} ({100 * excess / hi:.1f} %) above the range {lo:g}-{hi:g} {unit} parameter set "
+            f"{pset.name!r} was identified over, where the model extrapolates; keep command within it "
+            f"([suspensions.{case.suspension}.{case.direction}] of the study file, or --interval), or identify "
+            f"the damper at higher commands (`platform-suspension damper identify`)")
+
+
+@contextlib.contextmanager
+def candidates_within_intervals():
+    """Silence the damper model's command-range notice for designs within a study's intervals:
+    an interval that reaches beyond a damper set's range is warned of once, with the study's
+    warnings (:func:`command_range_warning`), not for every batch of candidates."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CommandRangeWarning)
+        yield
 
 
 def worse_than_passive_warning(case, passive) -> str | None:
@@ -68,6 +108,10 @@ def study_warnings(study, cases, floors) -> list[str]:
     out = []
     for direction, floor in floors.items():
         text = floor.warning(f"direction {direction}")
+        if text:
+            out.append(text)
+    for case in study.cases:
+        text = command_range_warning(case)
         if text:
             out.append(text)
     by_key = {(c.suspension, c.direction): c for c in cases}
