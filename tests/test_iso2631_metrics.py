@@ -72,6 +72,20 @@ def test_mtvv_of_a_one_second_burst():
     assert mtvv(burst20, FS, method="exponential") == pytest.approx(expected, rel=0.01)
 
 
+def test_mtvv_of_a_signal_shorter_than_its_integration_time_warns_that_it_understates():
+    from platform_suspension.iso2631 import ShortSignalWarning
+
+    half = _sine(1.0, 5.0, 0.5)  # 0.5 s: the 1 s running RMS sees half its time empty
+    with pytest.warns(ShortSignalWarning, match="lasts 0.5 s, less than .* integration time of 1 s"):
+        value = mtvv(half, FS)
+    assert value == pytest.approx(rms(half) * math.sqrt(0.5), rel=1e-12)  # the understatement, exactly
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", ShortSignalWarning)
+        mtvv(_sine(1.0, 5.0, 1.0), FS)  # one whole integration time: no warning
+
+
 def test_running_rms_of_a_constant_starts_from_rest():
     n = 1000
     x = np.ones(n)

@@ -28,7 +28,16 @@ from .health import (
     health_guidance_zone,
     health_guidance_zone_vdv,
 )
-from .quantities import BASIC_METHOD_CREST_FACTOR, crest_factor, mtvv, rms, running_rms, vdv, weighted_rms
+from .quantities import (
+    BASIC_METHOD_CREST_FACTOR,
+    ShortSignalWarning,
+    crest_factor,
+    mtvv,
+    rms,
+    running_rms,
+    vdv,
+    weighted_rms,
+)
 from .weightings import (
     WEIGHTINGS,
     BandLimitWarning,
@@ -55,6 +64,7 @@ __all__ = [
     "HealthGuidance",
     "MULTIPLYING_FACTORS",
     "RecordEvaluation",
+    "ShortSignalWarning",
     "VDV_ACTION_VALUE",
     "VDV_LIMIT_VALUE",
     "WEIGHTINGS",

@@ -15,6 +15,7 @@ References
 from __future__ import annotations
 
 import math
+import warnings
 
 import numpy as np
 
@@ -22,7 +23,12 @@ from .._validate import finite_samples, sampling_rate
 from ..errors import InputError
 from .weightings import weight
 
-__all__ = ["BASIC_METHOD_CREST_FACTOR", "crest_factor", "mtvv", "rms", "running_rms", "vdv", "weighted_rms"]
+__all__ = ["BASIC_METHOD_CREST_FACTOR", "ShortSignalWarning", "crest_factor", "mtvv", "rms", "running_rms", "vdv",
+           "weighted_rms"]
+
+class ShortSignalWarning(UserWarning):
+    """A signal shorter than the running RMS's integration time: its MTVV understates."""
+
 
 #: Crest factor up to which the basic (RMS) method is normally sufficient (ISO 2631-1 6.2.1).
 BASIC_METHOD_CREST_FACTOR = 9.0
@@ -161,7 +167,18 @@ def mtvv(a_w_signal, fs: float, integration_time: float = 1.0, method: str = "li
     ----------
     .. [1] ISO 2631-1:1997, 6.3.1, Eq. (4).
     """
-    value = np.max(running_rms(a_w_signal, fs, integration_time, method, axis=axis), axis=axis)
+    running = running_rms(a_w_signal, fs, integration_time, method, axis=axis)
+    duration = running.shape[axis] / float(fs)
+    if duration < integration_time:
+        # The running RMS starts from rest, so it never spans a whole tau of the signal.
+        warnings.warn(
+            f"MTVV: the signal lasts {duration:g} s, less than the running RMS's integration time of "
+            f"{integration_time:g} s, so its MTVV counts the rest of that time as no vibration and understates; "
+            f"evaluate at least {integration_time:g} s of record",
+            ShortSignalWarning,
+            stacklevel=2,
+        )
+    value = np.max(running, axis=axis)
     return float(value) if np.ndim(value) == 0 else value
 
 
