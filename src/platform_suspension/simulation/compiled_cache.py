@@ -80,6 +80,23 @@ def quiet_first_class_functions() -> None:
     warnings.filterwarnings("ignore", category=NumbaExperimentalFeatureWarning)
 
 
+def quiet_inlined_scope_check() -> None:
+    """Silence numba's pedantic notice that a variable of an inlined overload "is not in scope".
+
+    :func:`~.laws.law_stage` is inlined into every Runge-Kutta stage; when the plate's kernel
+    rebuilds its SSA form, numba's check finds the inlined branches' variables missing from
+    the caller's scope table (bookkeeping only: the kernels' results are bit-identical to the
+    per-law calls they replace, and the tests check them against analytic and SciPy results).
+    Only that check of numba's SSA pass is silenced.
+    """
+    import warnings
+
+    from numba.core.errors import NumbaIRAssumptionWarning
+
+    # numba re-issues its compilation warnings at the kernel's source line: match the message.
+    warnings.filterwarnings("ignore", message=r"variable '.*' is not in scope\.", category=NumbaIRAssumptionWarning)
+
+
 def call_kernel(kernel, *args):
     """Call a compiled kernel that takes damper laws as function values, without numba's notice.
 

@@ -79,14 +79,14 @@ from numba.extending import overload
 
 from .kernels import (
     DIVERGENCE_LIMIT, STATUS_DIVERGED, STATUS_OK, borrowed, crossing_fraction, hermite_coefficients, hermite_tables,
-    lagged_command, prepare, select,
+    lagged_command, prepare,
 )
 from .hooks import (
     platform_base_sample, platform_class, platform_damper_kinematics, platform_damper_load, platform_dampers,
     platform_derivative, platform_equilibrium, platform_geometry, platform_group, platform_initial_state,
     platform_level, platform_measured, platform_reference, platform_sample, platform_share, platform_store_mean,
 )
-from .laws import law_force, law_z_end, law_z_mid
+from .laws import Z_END, Z_GIVEN, Z_MID, law_stage
 from .tuples import (
     add, axpy, difference_quotient, from_array, hermite_midpoint, interpolate, rk4_combination, second_half, zeros_half,
     zeros_like,
@@ -121,10 +121,6 @@ W_SPLIT, W_TCUR, W_LAG_START, W_Y, W_Z, W_Y_START, W_Z_START, W_DEFLECTION_EQ, W
 W_GEOMETRY = 32
 W_SWITCHING, W_LEVEL_ON, W_DELAY, W_LAG_TAU = 36, 37, 38, 39
 W_ROWS = 40
-
-# Stiff-state update a stage makes: none (z given), the mid-point (z_mid) or the end (z_end).
-Z_GIVEN, Z_MID, Z_END = 0, 1, 2
-
 
 def prepared_groups(laws, params, levels):
     """Per group: the prepared coefficients at command 0 and at the on level (two tuples)."""
@@ -178,19 +174,20 @@ def _stage(P, laws, params, cc_off, cc_on, s, b, w, cmd_row, rd_row, y_row, z_ro
         off_a = cc_off[a]
         on_a = cc_on[a]
         y = w[y_row, i]
-        # cmd is the damper's command, or the held on (1) / off (0) state of its law.
-        cc = select(laws_a, params_a, off_a, on_a, w[cmd_row, i])
+        # The command, or the held on (1) / off (0) state of the damper's law; a stiff-state update
+        # takes a second command (W_CQ, W_CM) and the step's mean relative velocity.
         if z_update == Z_MID:
-            z = law_z_mid(laws_a, params_a, select(laws_a, params_a, off_a, on_a, w[W_CQ, i]), cc, r, rd, y,
-                          w[W_Z, i], hh, 0.5 * (w[W_RD1, i] + rd))
+            f1, yd, z = law_stage(laws_a, params_a, off_a, on_a, w[cmd_row, i], w[W_CQ, i], Z_MID, r, rd, vabs,
+                                  platform_level(P, a), y, 0.0, w[W_Z, i], 0.0, hh, 0.5 * (w[W_RD1, i] + rd))
             w[W_ZM, i] = z
         elif z_update == Z_END:
-            z = law_z_end(laws_a, params_a, cc, select(laws_a, params_a, off_a, on_a, w[W_CM, i]), r, rd, y,
-                          w[W_Z, i], w[W_ZM, i], dt, 0.5 * (w[W_RD2, i] + w[W_RD3, i]))
+            f1, yd, z = law_stage(laws_a, params_a, off_a, on_a, w[cmd_row, i], w[W_CM, i], Z_END, r, rd, vabs,
+                                  platform_level(P, a), y, 0.0, w[W_Z, i], w[W_ZM, i], dt,
+                                  0.5 * (w[W_RD2, i] + w[W_RD3, i]))
             w[W_Z4, i] = z
         else:
-            z = w[z_row, i]
-        f1, yd = law_force(laws_a, params_a, cc, r, rd, vabs, platform_level(P, a), y, z)
+            f1, yd, z = law_stage(laws_a, params_a, off_a, on_a, w[cmd_row, i], 0.0, Z_GIVEN, r, rd, vabs,
+                                  platform_level(P, a), y, w[z_row, i], 0.0, 0.0, 0.0, 0.0)
         f = platform_share(P, g) * f1
         w[yd_row, i] = yd
         if record:

@@ -140,16 +140,6 @@ def prepare(laws, p, command):
     return law_prepare(laws, p, command)
 
 
-@njit(inline="always", **_NJIT)
-def select(laws, p, cc_off, cc_on, command):
-    """Prepared coefficients at `command`: the on-off law's two levels are prepared once."""
-    if command == cc_on[0]:
-        return cc_on
-    if command == cc_off[0]:
-        return cc_off
-    return law_prepare(laws, p, command)
-
-
 @njit(**_NJIT)
 def force(laws, q, p, cc, r, rd, v, y, z):
     """Force of the unit's dampers [N] and the rate of the explicit internal state y."""

@@ -11,7 +11,14 @@ The compiled kernels take a model's laws in one of two forms and are compiled fo
 
 Each ``law_*`` function below dispatches on that form at compile time (numba ``overload``); a
 new built-in model needs a code in :mod:`platform_suspension.models.damper_model` and a
-branch here, or nothing at all if it is content with the function-value path.
+branch here (in :func:`law_stage` and the single laws), or nothing at all if it is content with
+the function-value path.
+
+:func:`law_stage` is what the integrator's Runge-Kutta stages call: a damper's coefficients,
+stiff-state update and force in one dispatch on the model, so that each model's stage is one
+straight path. Dispatching each law separately (coefficients, update, force) cost the passive
+and skyhook units about a third of their run time (the other models' code inlined at every
+call), the MR models a few per cent.
 """
 
 from __future__ import annotations
@@ -20,8 +27,8 @@ from numba import types as nt
 from numba.extending import overload
 
 from ..models import bouc_wen, lugre, passive, skyhook
-from ..models.damper_model import BOUC_WEN_CODE, LUGRE_CODE, SKYHOOK_CODE, VISCOUS_CODE
-from .compiled_cache import refresh_if_dependencies_changed
+from ..models.damper_model import BOUC_WEN_CODE, LUGRE_CODE, SKYHOOK_CODE, VISCOUS_CODE, no_preparation
+from .compiled_cache import quiet_inlined_scope_check, refresh_if_dependencies_changed
 
 # Positions of the laws in DamperModel.laws.
 LAW_PREPARE, LAW_FORCE, LAW_Z_MID, LAW_Z_END, LAW_STATIC_OFFSET = 0, 1, 2, 3, 4
@@ -38,6 +45,23 @@ def model_files() -> list[str]:
 
 # The laws below inline the models' own: recompile them when a model's file changes.
 refresh_if_dependencies_changed(__file__, model_files()[1:])
+quiet_inlined_scope_check()
+
+
+#: What a stage does with a damper's stiff internal state z: take it as given, or update it to
+#: the step's mid-point (the model's z_mid) or end (z_end).
+Z_GIVEN, Z_MID, Z_END = 0, 1, 2
+
+
+def law_stage(laws, p, cc_off, cc_on, command, command_2, mode, r, rd, v, level, y, z, z0, zm, dt, s_mid):
+    """A damper in one Runge-Kutta stage: ``(force, ydot, z)``.
+
+    The coefficients at `command` (the on-off law's two levels prepared once, `cc_off` and
+    `cc_on`); with `mode` Z_MID the model's ``z_mid(p, cc(command_2), cc(command), ..., z0, dt,
+    s_mid)``, with Z_END its ``z_end(p, cc(command), cc(command_2), ..., z0, zm, dt, s_mid)``,
+    else `z` as given; then its force at that z. One dispatch on the model per damper and
+    stage, so that each model's stage is one straight path.
+    """
 
 
 def law_prepare(laws, p, command):
@@ -142,4 +166,67 @@ def _law_static_offset(laws, p, total_stiffness):
 
     def generic(laws, p, total_stiffness):
         return laws[LAW_STATIC_OFFSET](p, total_stiffness)
+    return generic
+
+
+
+@overload(law_stage, inline="always", **_OVERLOAD)
+def _law_stage(laws, p, cc_off, cc_on, command, command_2, mode, r, rd, v, level, y, z, z0, zm, dt, s_mid):
+    # One branch per model, each a straight path through its own laws (written out: passing the
+    # laws as arguments to one shared body, or if statements instead of the conditional
+    # expressions, made the kernels compile 50-80 % longer). `cc` is the coefficients at the
+    # command: one of the on-off law's two levels prepared once, else prepared.
+    if isinstance(laws, nt.Integer):
+        def builtin(laws, p, cc_off, cc_on, command, command_2, mode, r, rd, v, level, y, z, z0, zm, dt, s_mid):
+            if laws == VISCOUS_CODE:
+                # No internal state; the force reads neither the command nor the coefficients.
+                zz = z if mode == Z_GIVEN else z0
+                f, yd = passive.force(p, cc_off, r, rd, v, level, y, zz)
+                return f, yd, zz
+            if laws == SKYHOOK_CODE:
+                zz = z if mode == Z_GIVEN else z0
+                cc = cc_on if command == cc_on[0] else (cc_off if command == cc_off[0] else no_preparation(p, command))
+                f, yd = skyhook.force(p, cc, r, rd, v, level, y, zz)
+                return f, yd, zz
+            if laws == BOUC_WEN_CODE:
+                cc = cc_on if command == cc_on[0] else (
+                    cc_off if command == cc_off[0] else bouc_wen.prepare(p, command))
+                if mode == Z_GIVEN:
+                    zz = z
+                else:
+                    c2 = cc_on if command_2 == cc_on[0] else (
+                        cc_off if command_2 == cc_off[0] else bouc_wen.prepare(p, command_2))
+                    if mode == Z_MID:
+                        zz = bouc_wen.z_mid(p, c2, cc, r, rd, y, z0, dt, s_mid)
+                    else:
+                        zz = bouc_wen.z_end(p, cc, c2, r, rd, y, z0, zm, dt, s_mid)
+                f, yd = bouc_wen.force(p, cc, r, rd, v, level, y, zz)
+                return f, yd, zz
+            cc = cc_on if command == cc_on[0] else (cc_off if command == cc_off[0] else lugre.prepare(p, command))
+            if mode == Z_GIVEN:
+                zz = z
+            else:
+                c2 = cc_on if command_2 == cc_on[0] else (
+                    cc_off if command_2 == cc_off[0] else lugre.prepare(p, command_2))
+                if mode == Z_MID:
+                    zz = lugre.z_mid(p, c2, cc, r, rd, y, z0, dt, s_mid)
+                else:
+                    zz = lugre.z_end(p, cc, c2, r, rd, y, z0, zm, dt, s_mid)
+            f, yd = lugre.force(p, cc, r, rd, v, level, y, zz)
+            return f, yd, zz
+        return builtin
+
+    def generic(laws, p, cc_off, cc_on, command, command_2, mode, r, rd, v, level, y, z, z0, zm, dt, s_mid):
+        prepare = laws[LAW_PREPARE]
+        cc = cc_on if command == cc_on[0] else (cc_off if command == cc_off[0] else prepare(p, command))
+        if mode == Z_GIVEN:
+            zz = z
+        else:
+            c2 = cc_on if command_2 == cc_on[0] else (cc_off if command_2 == cc_off[0] else prepare(p, command_2))
+            if mode == Z_MID:
+                zz = laws[LAW_Z_MID](p, c2, cc, r, rd, y, z0, dt, s_mid)
+            else:
+                zz = laws[LAW_Z_END](p, cc, c2, r, rd, y, z0, zm, dt, s_mid)
+        f, yd = laws[LAW_FORCE](p, cc, r, rd, v, level, y, zz)
+        return f, yd, zz
     return generic
