@@ -82,13 +82,13 @@ def run_and_report(studies, *, record=None, out_dir=None, json_file=None, seed: 
         compared = []  # studies run again only for a comparison: (name, cases)
         for definition, rec in prepared:
             compare = None
-            if definition.compare_with is not None and definition.compare_with not in by_path:
-                from ..study import load_study
-
-                other = load_study(definition.compare_with)
-                compared.append((other.name, len(other.cases)))
             if definition.compare_with is not None and definition.compare_with in by_path:
                 compare = by_path[definition.compare_with]  # reuse the finished study instead of running it again
+            elif definition.compare_with is not None:
+                from ..study import load_study
+
+                other = load_study(definition.compare_with)  # run_study runs it again, for the comparison
+                compared.append((other.name, len(other.cases)))
             result = _run(definition, rec, seed, progress, compare)
             by_path[definition.path] = result
             results.append(result)

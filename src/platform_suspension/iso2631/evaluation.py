@@ -241,11 +241,11 @@ def evaluate_axis(signal, fs: float, weighting: str, *, detrend_method: str = "l
     constant = bool(x.size > 0 and np.min(x) == np.max(x))
     clean = detrend(x, fs, detrend_method)
     removed = detrend_method != "none"
-    signal, slope = clean.signal, clean.slope
+    signal, mean, slope = clean.signal, clean.mean, clean.slope
     if constant and removed:
         # The line fitted to equal samples can leave rounding residue (1e-16 of the value),
         # which the weighting would report as vibration with a meaningless crest factor.
-        signal, slope = np.zeros_like(signal), 0.0
+        signal, mean, slope = np.zeros_like(signal), float(x[0]), 0.0
     a_w = weight(signal, fs, name)
     return AxisEvaluation(
         weighting=name,
@@ -255,7 +255,7 @@ def evaluate_axis(signal, fs: float, weighting: str, *, detrend_method: str = "l
         crest_factor=crest_factor(a_w),
         peak=float(np.max(np.abs(a_w))),
         duration_s=x.size / fs,
-        mean_removed_m_s2=(float(x[0]) if constant else clean.mean) if removed else 0.0,
+        mean_removed_m_s2=mean if removed else 0.0,
         trend_removed_m_s3=slope,
         constant=constant,
     )

@@ -25,6 +25,7 @@ from .suspensions import (
     MRLuGre,
     Passive,
     Skyhook,
+    command_range_notices_silenced,
 )
 from .parameter_sets import (
     DATA_DIR,
@@ -55,5 +56,6 @@ __all__ = [
     "SUSPENSION_TYPES",
     "Skyhook",
     "available_parameter_sets",
+    "command_range_notices_silenced",
     "load_parameter_set",
 ]

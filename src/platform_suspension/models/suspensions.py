@@ -29,6 +29,7 @@ References
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import math
 import numbers
@@ -50,6 +51,15 @@ SPRINGS_PER_UNIT = 4
 
 class CommandRangeWarning(UserWarning):
     """A damper command lies above the range its parameter set was identified over."""
+
+
+@contextlib.contextmanager
+def command_range_notices_silenced():
+    """Run without :class:`CommandRangeWarning`: for designs a caller has already judged (a
+    study warns of an interval beyond its set's range once, not for every candidate)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CommandRangeWarning)
+        yield
 
 
 def _finite(value, name: str, model: str) -> float:

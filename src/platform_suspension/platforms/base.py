@@ -248,14 +248,11 @@ def check_templates(study, where: str = "study") -> None:
     The model's notice of a command above its set's range (the interval's midpoint) is not
     repeated here: a finished study warns of the interval itself.
     """
-    import warnings
-
-    from ..models import CommandRangeWarning
+    from ..models import command_range_notices_silenced
 
     for case in study.cases:
         try:
-            with warnings.catch_warnings():
-                warnings.simplefilter("ignore", CommandRangeWarning)
+            with command_range_notices_silenced():
                 unit_template(case)
         except InputError as exc:
             raise InputError(f"{where}: [suspensions.{case.suspension}.{case.direction}]: {exc}") from None

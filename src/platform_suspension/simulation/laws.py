@@ -169,7 +169,6 @@ def _law_static_offset(laws, p, total_stiffness):
     return generic
 
 
-
 @overload(law_stage, inline="always", **_OVERLOAD)
 def _law_stage(laws, p, cc_off, cc_on, command, command_2, mode, r, rd, v, level, y, z, z0, zm, dt, s_mid):
     # One branch per model, each a straight path through its own laws (written out: passing the

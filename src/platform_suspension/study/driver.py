@@ -17,13 +17,14 @@ import contextlib
 from types import MappingProxyType
 
 from ..errors import InputError
+from ..models import command_range_notices_silenced
 from ..optimization import WeightedSum, minimize
 from .comparison import compare_platforms
 from .definition import StudyDefinition, load_study
 from .paper import paper_view
 from ..simulation.floor import floor_reference
 from .results import CaseResult, StudyResult, TotalValue, excitation_summary
-from .warnings import candidates_within_intervals, study_warnings
+from .warnings import study_warnings
 
 
 def default_record():
@@ -57,7 +58,8 @@ def with_highpass(record, highpass_hz: float):
 def optimise(study: StudyDefinition, unit, record, *, seed: int = 0, progress=None):
     """Optimise one optimisation unit of a study (Eq. 27) from scratch; return the OptimizationResult."""
     bar = progress(unit.label, study.termination.max_generations) if progress else contextlib.nullcontext(None)
-    with bar as callback, candidates_within_intervals():
+    # The study warns once of an interval beyond a damper set's range, not for every candidate.
+    with bar as callback, command_range_notices_silenced():
         problem = study.platform.problem(study, unit, record)
         return minimize(problem, study.algorithm, study.termination, scalarization=WeightedSum(study.weight),
                         seed=seed, callback=callback)
@@ -122,7 +124,7 @@ def run_study(study, record=None, *, seed: int = 0, progress=None, compare=None)
     runs = []
     for unit in platform.units(study):
         optimum = optimise(study, unit, record, seed=seed, progress=progress)
-        with candidates_within_intervals():
+        with command_range_notices_silenced():
             runs.append(platform.run_optimum(study, unit, record, optimum))
 
     outcomes = {(o.case.suspension, o.case.direction): o for run in runs for o in run.cases}

@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import glob as globmod
 import os
-import warnings
 from collections import deque
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -27,11 +26,10 @@ from typing import Mapping, Sequence
 import numpy as np
 
 from ..errors import InputError, SimulationError
-from ..models import CommandRangeWarning
 from ..platforms import TwoUnitPlatform
 from ..platforms.base import check_window
 from .scheduler import LocalScheduler, ScheduledEvaluation, UnitTask, evaluate_block, split
-from .warnings import candidates_within_intervals, command_range_warning
+from .warnings import warn_command_ranges
 
 #: File suffixes a folder of records is searched for.
 RECORD_SUFFIXES = (".csv", ".txt", ".mat", ".npz", ".npy")
@@ -441,6 +439,7 @@ def optimise_fleet(source, suspension: str, direction: str, *, study=None, aggre
     -------
     FleetOptimum
     """
+    from ..optimization import Problem, WeightedSum, minimize
     from . import load_study
     from .pareto import with_intervals
 
@@ -450,18 +449,8 @@ def optimise_fleet(source, suspension: str, direction: str, *, study=None, aggre
     check_two_unit(study)
     study = with_intervals(study, suspension, direction, intervals)
     case = fleet_case(study, suspension, direction)
-    text = command_range_warning(case)
-    if text:
-        warnings.warn(text, CommandRangeWarning, stacklevel=2)
-    with candidates_within_intervals():
-        return _optimise_fleet(study, suspension, direction, case, source, fs, units, columns, highpass_hz, start_s,
-                               duration_s, strict, scheduler, aggregate_by, seed, progress)
-
-
-def _optimise_fleet(study, suspension, direction, case, source, fs, units, columns, highpass_hz, start_s, duration_s,
-                    strict, scheduler, aggregate_by, seed, progress):
-    from ..optimization import Problem, WeightedSum, minimize
-
+    # Warned of once here: the scheduler evaluates the candidates without the model's notices.
+    warn_command_ranges([case])
     files = [Path(p) for p in source] if isinstance(source, (list, tuple)) else record_files(source)
     bases, tasks, stubs, skipped = [], [], [], []
     for path in files:

@@ -11,7 +11,6 @@ per suspension over x and y together (``rms_travel_m``, the seat's resultant tra
 
 from __future__ import annotations
 
-import warnings
 from dataclasses import dataclass, field, replace
 from types import MappingProxyType
 from typing import Mapping
@@ -19,11 +18,11 @@ from typing import Mapping
 import numpy as np
 
 from ..errors import InputError
-from ..models import CommandRangeWarning
+from ..models import command_range_notices_silenced
 from ..optimization import NSGA2, DesignVariable, ParetoFront, Problem, Termination, pareto
 from ..platforms import OptimisationUnit
 from .scheduler import LocalScheduler, ScheduledEvaluation, UnitTask
-from .warnings import candidates_within_intervals, command_range_warning
+from .warnings import warn_command_ranges
 
 #: Objectives of a two-unit front, in this order: (f_disp, f_acc) as the JSON names them.
 FRONT_OBJECTIVES = ("rms_relative_displacement_m", "weighted_rms_acceleration_m_s2")
@@ -219,30 +218,21 @@ def pareto_case(study, suspension: str, direction: str | None, record, *, interv
     CaseFront
     """
     study = with_intervals(study, suspension, direction, intervals)
-    for case in front_cases(study, suspension, direction):
-        text = command_range_warning(case)
-        if text:
-            warnings.warn(text, CommandRangeWarning, stacklevel=2)
-    with candidates_within_intervals():
-        return _pareto_case(study, suspension, direction, record, population_size, generations, seed, scheduler,
-                            progress, with_optimum, with_paper)
-
-
-def _pareto_case(study, suspension, direction, record, population_size, generations, seed, scheduler, progress,
-                 with_optimum, with_paper) -> CaseFront:
-    problem, scheduled = case_problem(study, suspension, direction, record, scheduler)
-    try:
-        algorithm = NSGA2(population_size=population_size)
-        termination = Termination(max_generations=generations)
-        if progress is None:
-            front = pareto(problem, algorithm, termination, seed=seed)
-        else:
-            with progress(f"front {suspension}" + ("" if direction is None else f" {direction}"),
-                          generations) as advance:
-                front = pareto(problem, algorithm, termination, seed=seed, callback=advance)
-    finally:
-        if scheduled is not None:
-            scheduled.close()
+    warn_command_ranges(front_cases(study, suspension, direction))
+    with command_range_notices_silenced():  # warned of above, once
+        problem, scheduled = case_problem(study, suspension, direction, record, scheduler)
+        try:
+            algorithm = NSGA2(population_size=population_size)
+            termination = Termination(max_generations=generations)
+            if progress is None:
+                front = pareto(problem, algorithm, termination, seed=seed)
+            else:
+                with progress(f"front {suspension}" + ("" if direction is None else f" {direction}"),
+                              generations) as advance:
+                    front = pareto(problem, algorithm, termination, seed=seed, callback=advance)
+        finally:
+            if scheduled is not None:
+                scheduled.close()
     optimum = None
     if with_optimum:
         from .driver import optimise

@@ -80,12 +80,9 @@ def evaluate_block(base, task: UnitTask, X) -> np.ndarray:
 
     The unit of work of every scheduler.
     """
-    import warnings
+    from ..models import command_range_notices_silenced
 
-    from ..models import CommandRangeWarning
-
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", CommandRangeWarning)
+    with command_range_notices_silenced():
         out = task.evaluation(base)(np.asarray(X, dtype=float))
     return np.column_stack([out["f_acc"], out["f_disp"]])
 

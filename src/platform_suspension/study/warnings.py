@@ -14,10 +14,9 @@
 
 from __future__ import annotations
 
-import contextlib
 import warnings
 
-from ..models import CommandRangeWarning
+from ..models import CommandRangeWarning, command_range_notices_silenced
 from ..platforms import MR_MODELS
 from ..platforms.base import unit_template
 
@@ -52,8 +51,7 @@ def command_range_warning(case) -> str | None:
     interval = next((v for v in case.variables if v.name == "command"), None)
     if interval is None:
         return None
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", CommandRangeWarning)  # the template's own notice: this one replaces it
+    with command_range_notices_silenced():  # the template's own notice: this one replaces it
         pset = unit_template(case).parameter_set
     lo, hi = pset.command_range
     if not interval.upper > hi:
@@ -67,14 +65,13 @@ def command_range_warning(case) -> str | None:
             f"the damper at higher commands (`platform-suspension damper identify`)")
 
 
-@contextlib.contextmanager
-def candidates_within_intervals():
-    """Silence the damper model's command-range notice for designs within a study's intervals:
-    an interval that reaches beyond a damper set's range is warned of once, with the study's
-    warnings (:func:`command_range_warning`), not for every batch of candidates."""
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", CommandRangeWarning)
-        yield
+def warn_command_ranges(cases) -> None:
+    """Issue :func:`command_range_warning` of each case as a CommandRangeWarning (before a search
+    whose candidates are then evaluated with the notices silenced)."""
+    for case in cases:
+        text = command_range_warning(case)
+        if text:
+            warnings.warn(text, CommandRangeWarning, stacklevel=3)
 
 
 def worse_than_passive_warning(case, passive) -> str | None:
