@@ -121,18 +121,6 @@ def main() -> None:
     if p["n"] != 2.0:
         raise SystemExit(f"the C program writes the Bouc-Wen exponent as n = 2; the set has n = {p['n']:g}")
 
-    from platform_suspension.platforms.files import load_platform
-    from platform_suspension.simulation.structure_run import simulate_structure
-
-    record = default_record()
-    unit = load_platform("unit").with_values({"springs.k": design.k, "damper.model": "mr-bouc-wen",
-                                              "damper.command": design.command})
-    simulate_structure(unit, record, args.duration, start_s=args.start)  # compile or load
-    scheme_best = min(_cpu(lambda: simulate_structure(unit, record, args.duration, start_s=args.start))
-                      for _ in range(10))
-    scheme_aw = simulate_structure(unit, record, args.duration, start_s=args.start).metrics() \
-        .outputs["platform"].weighted_rms_acceleration_m_s2
-
     simulate(design, mass, base)  # compile or load the kernel
     best = min(_cpu(lambda: simulate(design, mass, base)) for _ in range(10))
     ours = simulate(design, mass, base).metrics().weighted_rms_acceleration
@@ -174,12 +162,10 @@ def main() -> None:
         c_time = min(run_c(substeps)[1] for _ in range(5))
 
     print(f"Bouc-Wen unit, {args.duration:g} s at {base.fs:g} samples/s from {args.start:g} s")
-    print(f"  compiled engine: {1e3 * best:.2f} ms CPU, a_w {ours:.4f} m/s^2")
+    print(f"  element scheme (simulate, the unit as a platform): {1e3 * best:.2f} ms CPU, a_w {ours:.4f} m/s^2")
     print(f"  naive C RK4: {substeps} sub-steps per sample (coarsest stable within 1 %), {1e3 * c_time:.2f} ms CPU "
           f"of its integration loop, a_w {previous:.4f} m/s^2")
-    print(f"  ratio engine / C: {best / c_time:.2f} (target <= 1.0)")
-    print(f"  element scheme (platform file unit.toml): {1e3 * scheme_best:.2f} ms CPU, a_w {scheme_aw:.4f} m/s^2, "
-          f"ratio / C {scheme_best / c_time:.2f} (target <= 1.0)")
+    print(f"  ratio scheme / C: {best / c_time:.2f} (target <= 1.0)")
 
 
 def _cpu(fn) -> float:

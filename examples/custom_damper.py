@@ -7,7 +7,7 @@ A bilinear viscous damper, 1500 N s/m while the relative velocity x' - u' is pos
 * on the study's 220 kg x unit (four springs of k = 4119.7 N/m each) on the embedded cabin
   record over the study's window (from 10 s, 20 s),
 * on the 3-DOF plate (the same damper in x and y),
-* as a batch of the same design (bit-identical to the single run), and
+* as a batch of the same design (equal to the single run but for the order of a sum), and
 * on the packaged platform file ``unit`` (the same unit as data: its damper element given this
   model), by the element scheme, driven by the record's acceleration.
 

@@ -25,7 +25,7 @@ def test_an_edit_of_a_compiled_source_names_a_new_folder_and_no_other_edit_does(
     with open(root / "report" / "tables.py", "a") as f:  # outside models/ and simulation/
         f.write("\n# an edit\n")
     assert sources_digest.__wrapped__(root) == before
-    with open(root / "simulation" / "integrator.py", "a") as f:  # a file the unit's kernels inline
+    with open(root / "simulation" / "element_laws.py", "a") as f:  # a file the scheme inlines
         f.write("\n# an edit\n")
     edited = sources_digest.__wrapped__(root)
     assert edited != before
@@ -34,11 +34,13 @@ def test_an_edit_of_a_compiled_source_names_a_new_folder_and_no_other_edit_does(
     assert sources_digest.__wrapped__(root) not in (before, edited)
 
 
-def test_the_paper_kernels_and_the_element_scheme_cache_in_this_versions_folder():
-    code = ("import platform_suspension.simulation.unit_kernels\n"
+def test_the_element_scheme_caches_in_this_versions_folder():
+    code = ("from platform_suspension.simulation.structure_run import compile_kernels\n"
             "from platform_suspension._compiled import cache_folder\n"
+            "compile_kernels()\n"
             "print(cache_folder())")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     folder = Path(out.stdout.strip())
     assert folder.name == f"platform_suspension-{sources_digest()[:16]}"
-    assert list(folder.rglob("unit_kernels.integrate_unit-*.nbi")), "the unit's kernel is not cached there"
+    for kernel in ("scheme.integrate", "scheme.integrate_batch", "linear.run_linear"):
+        assert list(folder.rglob(f"{kernel}-*.nbi")), f"{kernel} is not cached there"

@@ -37,13 +37,16 @@ def _bilinear(k, c_ext, c_comp):
     return DamperSuspension(BILINEAR, k=k, parameters={"c_extension": c_ext, "c_compression": c_comp})
 
 
-def test_equal_coefficients_give_the_passive_unit_bit_for_bit(record):
-    # The same physical law written twice: c (x' - u') either way.
+def test_equal_coefficients_give_the_passive_unit(record):
+    # The same physical law written twice: c (x' - u') either way (a custom force, the passive
+    # damper's in the damping matrix: equal to rounding).
     base = record.axis("x")
     custom = simulate(_bilinear(4119.7, 1108.8, 1108.8), 220.0, base, 4.0, start=10.0)
     passive = simulate(Passive(4119.7, 1108.8), 220.0, base, 4.0, start=10.0)
-    np.testing.assert_array_equal(custom.acceleration, passive.acceleration)
-    np.testing.assert_array_equal(custom.relative_displacement, passive.relative_displacement)
+    scale = np.max(np.abs(passive.acceleration))
+    np.testing.assert_allclose(custom.acceleration, passive.acceleration, rtol=0, atol=1e-12 * scale)
+    np.testing.assert_allclose(custom.relative_displacement, passive.relative_displacement, rtol=0,
+                               atol=1e-12 * np.max(np.abs(passive.relative_displacement)))
 
 
 def test_on_the_plate_and_in_a_batch(record):
@@ -56,8 +59,8 @@ def test_on_the_plate_and_in_a_batch(record):
     assert plate.metrics().total_value != passive.metrics().total_value
     single = simulate(design, 220.0, record.axis("x"), 3.0, start=10.0).metrics()
     batch = simulate_batch(design, {"k": [4119.7, 5000.0]}, 220.0, record.axis("x"), 3.0, start=10.0)
-    assert batch.weighted_rms_acceleration[0] == single.weighted_rms_acceleration
-    assert batch.rms_relative_displacement[0] == single.rms_relative_displacement
+    assert batch.weighted_rms_acceleration[0] == pytest.approx(single.weighted_rms_acceleration, rel=1e-13)
+    assert batch.rms_relative_displacement[0] == pytest.approx(single.rms_relative_displacement, rel=1e-13)
 
 
 def test_the_scipy_reference_reads_the_same_definition(record):
@@ -88,7 +91,7 @@ def test_the_example_prints_one_json_line():
     assert set(out["unit"]) == {"weighted_rms_acceleration_m_s2", "rms_relative_displacement_m", "window_start_s",
                                 "duration_s"}
     assert out["unit"]["window_start_s"] == 10.0 and out["unit"]["duration_s"] == 20.0
-    assert out["batch"]["max_abs_difference"] == 0.0
+    assert out["batch"]["max_abs_difference"] < 1e-15
     assert 0.05 < out["unit"]["weighted_rms_acceleration_m_s2"] < 1.0
     assert out["plate"]["a_v_m_s2"] > 0.0
     # The unit as a platform file, by the other scheme (driven by the acceleration): the same

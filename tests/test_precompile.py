@@ -21,7 +21,7 @@ def test_every_kernel_module_is_in_a_compile_group():
     kernel_modules = {path.stem for path in SIMULATION.glob("*.py")
                       if re.search(r"^@(laws_kernel|jit)\([A-Za-z_]*signature", path.read_text(), re.M)}
     grouped = {name.rsplit(".", 1)[1] for group in precompile.KERNEL_GROUPS for name in group}
-    assert {"unit_kernels", "plate_kernels"} <= kernel_modules
+    assert {"plate_kernels"} <= kernel_modules
     assert kernel_modules - {"kernels"} <= grouped
 
 

@@ -1,4 +1,4 @@
-"""simulate_batch: bit-identical to single runs, deterministic; simulate/simulate_batch input errors."""
+"""simulate_batch: single runs' numbers, deterministic; simulate/simulate_batch input errors."""
 
 import warnings
 
@@ -31,7 +31,7 @@ TEMPLATES = {
 
 
 @pytest.mark.parametrize("name", list(TEMPLATES))
-def test_batch_is_bit_identical_to_single_runs_and_deterministic(record, name):
+def test_batch_gives_the_single_runs_numbers_and_is_deterministic(record, name):
     template, designs, mass, axis = TEMPLATES[name]
     base = record.axis(axis)
     batch = simulate_batch(template, designs, mass, base, 8.0, start=2.0)
@@ -42,8 +42,15 @@ def test_batch_is_bit_identical_to_single_runs_and_deterministic(record, name):
     for i in range(batch.n_candidates):
         design = template.replace(**{key: float(values[i]) for key, values in designs.items()})
         single = simulate(design, mass, base, 8.0, start=2.0).metrics()
-        assert single.weighted_rms_acceleration == batch.weighted_rms_acceleration[i]
-        assert single.rms_relative_displacement == batch.rms_relative_displacement[i]
+        if name == "passive":
+            # The batch's exact discretisation against the single run's RK4 (its error ~1e-10 here),
+            # the batch's weighting a recursive filter (within 1e-4 of the exact one on this white
+            # noise up to fs / 2, where the bilinear transform compresses the band).
+            assert single.weighted_rms_acceleration == pytest.approx(batch.weighted_rms_acceleration[i], rel=1e-4)
+            assert single.rms_relative_displacement == pytest.approx(batch.rms_relative_displacement[i], rel=1e-8)
+        else:  # the same scheme: equal but for the order of a sum
+            assert single.weighted_rms_acceleration == pytest.approx(batch.weighted_rms_acceleration[i], rel=1e-13)
+            assert single.rms_relative_displacement == pytest.approx(batch.rms_relative_displacement[i], rel=1e-13)
     assert len(set(batch.weighted_rms_acceleration)) == 5  # the designs do differ
 
 
@@ -66,12 +73,12 @@ def test_batch_results_do_not_depend_on_the_number_of_threads(record):
 
 
 def test_batch_larger_than_one_block(record, monkeypatch):
-    from platform_suspension.simulation import engine
+    from platform_suspension.simulation import structure_run
 
-    designs = {"k": np.linspace(3000, 6000, 7), "c": np.full(7, 900.0)}
-    whole = simulate_batch(Passive(4000.0, 900.0), designs, 220.0, record.axis("x"), 3.0)
-    monkeypatch.setattr(engine, "_BLOCK_BYTES", 8 * 1200 * 3)  # three candidates per block
-    blocks = simulate_batch(Passive(4000.0, 900.0), designs, 220.0, record.axis("x"), 3.0)
+    designs = {"k": np.linspace(3000, 6000, 7), "c_sky": np.full(7, 900.0)}
+    whole = simulate_batch(Skyhook(4000.0, 900.0), designs, 220.0, record.axis("x"), 3.0)
+    monkeypatch.setattr(structure_run, "BLOCK_BYTES", 8 * 1200 * 3)  # three candidates per block
+    blocks = simulate_batch(Skyhook(4000.0, 900.0), designs, 220.0, record.axis("x"), 3.0)
     np.testing.assert_array_equal(whole.weighted_rms_acceleration, blocks.weighted_rms_acceleration)
     np.testing.assert_array_equal(whole.rms_relative_displacement, blocks.rms_relative_displacement)
 
@@ -142,8 +149,11 @@ def test_divergence_is_a_simulation_error_naming_the_design(record):
     # c / m = 1e6 1/s with a forced 1.25 ms sub-step: explicit RK4 is unstable, by construction.
     with pytest.raises(SimulationError, match=r"Passive\(k=1000 N/m, c=1e\+06 N s/m\) diverged at t = .*\(substeps=4 or more\)"):
         simulate(Passive(1000.0, 1e6), 1.0, record.axis("x"), 2.0, substeps=2)
-    with pytest.raises(SimulationError, match=r"candidate 1: Passive\(k=1000 N/m, c=1e\+06"):
-        simulate_batch(Passive(1000.0, 1.0), {"c": [10.0, 1e6]}, 1.0, record.axis("x"), 2.0, substeps=2)
+    # A batch of passive designs is exact (it cannot diverge); a skyhook's runs the same RK4.
+    with pytest.raises(SimulationError, match=r"candidate 1: Skyhook\(k=1000 N/m, c_sky=1e\+06 N s/m\) diverged"):
+        simulate_batch(Skyhook(1000.0, 1.0), {"c_sky": [10.0, 1e6]}, 1.0, record.axis("x"), 2.0, substeps=2)
+    exact = simulate_batch(Passive(1000.0, 1.0), {"c": [10.0, 1e6]}, 1.0, record.axis("x"), 2.0, substeps=2)
+    assert np.all(np.isfinite(exact.weighted_rms_acceleration))
 
 
 def test_a_near_rigid_damper_gets_enough_default_substeps_and_the_rest_keep_theirs(record):
@@ -162,10 +172,12 @@ def test_a_near_rigid_damper_gets_enough_default_substeps_and_the_rest_keep_thei
     assert default_substeps(Passive(3000.0, 3000.0), 170.0, base.fs) == 2
     batch = simulate_batch(Passive(4000.0, 1.0), {"c": [1000.0, 1e6]}, 220.0, base, 2.0)
     assert np.all(np.isfinite(batch.weighted_rms_acceleration))
+    # The batch's exact discretisation against RK4 at h c / m = 0.5 (its error ~1e-4 there).
     alone = simulate(Passive(4000.0, 1e6), 220.0, base, 2.0).metrics()
-    assert batch.weighted_rms_acceleration[1] == alone.weighted_rms_acceleration
+    assert batch.weighted_rms_acceleration[1] == pytest.approx(alone.weighted_rms_acceleration, rel=1e-3)
     small = simulate_batch(Passive(4000.0, 1.0), {"c": [500.0, 3000.0]}, 220.0, base, 2.0)
-    assert small.weighted_rms_acceleration[0] == simulate(Passive(4000.0, 500.0), 220.0, base, 2.0).metrics().weighted_rms_acceleration
+    assert small.weighted_rms_acceleration[0] == pytest.approx(
+        simulate(Passive(4000.0, 500.0), 220.0, base, 2.0).metrics().weighted_rms_acceleration, rel=1e-4)
 
 
 def test_plot_shows_displacement_acceleration_and_force(record):

@@ -2,7 +2,7 @@
 
 Each model is run on the same 6 s of a random base motion with 2, 4, 8, 16 sub-steps per
 sample and compared with a run at 256 sub-steps. The errors must shrink at least at the
-order the scheme is designed for (kernels module docstring) and be small at the default.
+order the scheme is designed for (the scheme's module docstring) and be small at the default.
 """
 
 import numpy as np
@@ -64,7 +64,7 @@ def errors(result, ref):
 def test_errors_shrink_at_the_scheme_order(base, name):
     suspension, mass, (ratio_hist, ratio_metric), at_default = CASES[name]
     ref = simulate(suspension, mass, base, 6.0, start=2.0, substeps=256)
-    steps = (1, 2, 4) if name == "passive" else (2, 4, 8, 16)  # passive reaches round-off beyond
+    steps = (2, 4, 8) if name == "passive" else (2, 4, 8, 16)  # passive reaches round-off beyond
     errs = [errors(simulate(suspension, mass, base, 6.0, start=2.0, substeps=s), ref) for s in steps]
     for coarse, fine in zip(errs[:-1], errs[1:]):
         assert fine[0] * ratio_hist <= coarse[0], (name, errs)

@@ -88,7 +88,8 @@ def test_idealised_skyhook_never_supplies_power():
     on = res.velocity * res.relative_velocity > 0
     assert 0.2 < on.mean() < 0.95  # both states occur
     np.testing.assert_array_equal(res.damper_force[~on], 0.0)
-    np.testing.assert_allclose(res.damper_force[on], 2500.0 * res.velocity[on], rtol=1e-15)
+    # (the velocity history rebuilt from the base acceleration as the scheme integrates it: to rounding)
+    np.testing.assert_allclose(res.damper_force[on], 2500.0 * res.velocity[on], rtol=1e-12)
     np.testing.assert_array_equal(res.command, on.astype(float))
 
 

@@ -53,12 +53,15 @@ def test_steady_state_matches_transmissibility(f_hz):
     r_sim = phasor(t, result.relative_displacement[keep], f_hz) / amplitude
     a_sim = phasor(t, result.acceleration[keep], f_hz) / amplitude
     r_exact, a_exact = analytic(f_hz, DESIGN, MASS)
-    # The reported acceleration is the mean over the sample interval centred on each sample:
-    # an exact factor sin(w T/2) / (w T/2) (no phase shift).
+    # The scheme drives the unit by the base acceleration, linear between samples (first-order
+    # hold): its component at f is the sampled sinusoid's times sinc^2(f T), no phase shift (its
+    # images near fs -+ f barely move the platform). The reported acceleration is the mean over
+    # the sample interval centred on each sample: a further factor sin(w T/2) / (w T/2).
     half = np.pi * f_hz / FS
-    a_exact = a_exact * np.sin(half) / half
-    # Amplitude and phase to 1e-4 (the requirement is 0.5 %): the remaining error is the cubic
-    # Hermite interpolation of the base, (w T)^4 / 384 = 2.5e-5 at 20 Hz.
+    hold = (np.sin(half) / half) ** 2
+    r_exact = r_exact * hold
+    a_exact = a_exact * hold * np.sin(half) / half
+    # Amplitude and phase to 1e-4 (the requirement is 0.5 %).
     assert abs(r_sim / r_exact - 1) < 1e-4
     assert abs(a_sim / a_exact - 1) < 1e-4
     assert abs(np.angle(r_sim / r_exact)) < 1e-4

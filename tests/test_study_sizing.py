@@ -124,7 +124,8 @@ def test_sizing_a_users_study_uses_its_machine_record_and_window(tmp_path):
     record = load(tmp_path / "machine" / "cab.csv")
     p = doc["passive"]
     run = simulate(Passive(3 * p["k"] / 4, p["c"]), 140.0, record.axis("x"), 4.0, start=4.0)
-    assert run.metrics().weighted_rms_acceleration == pytest.approx(p["weighted_rms_acceleration_m_s2"], rel=1e-6)
+    # (the study's batch: the exact discretisation, its weighting a recursive filter, ~1e-5 of the exact)
+    assert run.metrics().weighted_rms_acceleration == pytest.approx(p["weighted_rms_acceleration_m_s2"], rel=1e-4)
     assert (tmp_path / "out" / "loader-seat_damper_sizing_x.png").stat().st_size > 10000
 
 

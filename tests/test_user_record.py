@@ -191,7 +191,8 @@ def test_batch_peak_is_the_single_run_peak(tram):
     batch = simulate_batch(Passive(750.0, 300.0), {"k": k, "c": c}, 300.0, tram.axis("x"), 100.0, start=10.0)
     for i in range(3):
         run = simulate(Passive(k[i], c[i]), 300.0, tram.axis("x"), 100.0, start=10.0)
-        assert batch.peak_relative_displacement[i] == np.max(np.abs(run.relative_displacement))
+        # The batch's exact discretisation against the single run's RK4.
+        assert batch.peak_relative_displacement[i] == pytest.approx(np.max(np.abs(run.relative_displacement)), rel=1e-9)
 
 
 # ----------------------------------------------------------------------------- warnings

@@ -1,13 +1,13 @@
-"""Simulation of platform units: compiled fixed-step integration of every suspension model.
+"""Simulation of platforms: one compiled element scheme for every platform and damper test.
 
-:func:`simulate` (one design, full histories), :func:`simulate_batch` (many candidates in
-parallel, metrics only), :func:`stroke_response` (a damper driven through an imposed
-stroke). ``integrator`` is the one compiled scheme every platform runs on (``unit_kernels``:
-the 1-DOF unit, ``plate_kernels``: the 3-DOF plate), ``laws`` how it calls the damper models,
-``reference`` an independent SciPy implementation for tests and benchmarks.
+:func:`simulate` (one unit design, full histories), :func:`simulate_batch` (many candidates
+in parallel, metrics only), :func:`stroke_response` (a damper driven through an imposed
+stroke): the unit as a platform of one coordinate (:func:`.engine.unit_structure`) on the
+element scheme (``scheme`` with ``element_laws``; ``structure`` a platform as data,
+``structure_run`` its arrays, runs and batches, ``linear`` the exact discretisation of an
+all-linear design); ``reference`` an independent SciPy implementation for tests and benchmarks.
 
-The engine and its compiled kernels load on first use of its names, so that a process can
-load one platform's kernels alone (:mod:`.precompile` compiles the platforms in parallel).
+The engine loads on first use of its names, so that importing the package compiles nothing.
 """
 
 from .results import BatchMetrics, SimulationMetrics, SimulationResult, StrokeResponse

@@ -1,15 +1,14 @@
 """Simulation of platform units: one design with full histories, or a batch of candidates.
 
-:func:`simulate` runs one suspension design on one axis of a record and returns its time
-histories; :func:`simulate_batch` runs many candidate designs of one suspension template in
-parallel (numba ``prange`` over the candidates) and returns only the study's metrics, which is
-what an optimiser needs. Both call the same compiled kernel
-(:mod:`~platform_suspension.simulation.unit_kernels`, the unit on the one integrator), so a candidate's metrics from the batch are
-bit-identical to ``simulate(...).metrics()`` of the same design.
+A unit (SPEC 2: the mass m on four springs of stiffness k and its damper(s), Eq. 1-26) is a
+platform of one coordinate (:func:`unit_structure`), so :func:`simulate` and
+:func:`simulate_batch` run it on the one element scheme (:mod:`.scheme`, driven by the base
+acceleration), and a batch of passive designs by its exact discretisation (:mod:`.linear`).
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import warnings
 from typing import Mapping
@@ -17,29 +16,20 @@ from typing import Mapping
 import numpy as np
 
 from ..errors import InputError, SimulationError
-from ..models import SPRINGS_PER_UNIT, DamperModel
+from ..models import SPRINGS_PER_UNIT, SUSPENSION_TYPES, DamperModel
 from ..models.suspensions import CommandRangeWarning
-from . import kernels, unit_kernels
-from .compiled_cache import call_kernel
-from .structure_run import imposed_motion_run
+from . import structure_run
 from .results import BatchMetrics, SimulationResult, StrokeResponse
+from .structure import Element, Output, Structure
+from .structure_run import (INTEGRATION_RATE, MAX_STEP_RATE_PRODUCT, DesignDiverged, batch_on_base, diverged_message,
+                             imposed_motion_run, run_on_base)
 
-#: Integration rate (sample rate x sub-steps) every model gets at least [1/s]. Chosen from
-#: the step-size study of the test suite (tests/test_simulation_convergence.py): at this rate
-#: the study's metrics are within about 1e-3 of the converged values (passive 1e-10, skyhook
-#: 1e-5, LuGre 1e-5, Bouc-Wen 5e-4 to 1e-3 at the harshest switching). The passive unit is
-#: integrated at fourth order; switching and the dampers' internal states make the others
-#: first (sliding skyhook) to second order.
-INTEGRATION_RATE = 800.0
+__all__ = ["INTEGRATION_RATE", "MAX_STEP_RATE_PRODUCT", "damper_element", "damper_model_of", "default_substeps",
+           "simulate", "simulate_batch", "stroke_response", "unit_structure"]
 
-#: Largest product of the sub-step and the fastest mechanical rate of an MR unit at the top of
-#: its command range (damping rate, stick frequency) the default sub-steps allow; RK4 is
-#: stable to 2.78.
-MAX_STEP_RATE_PRODUCT = 0.5
+#: The record axes a unit's output may be judged in, by the weighting asked for.
+_WEIGHTING_AXES = {"Wd": "x", "Wk": "z"}
 
-#: Rows of candidates a batch integrates at a time: the accelerations of one block (which the
-#: weighted RMS needs in full) stay below about 16 MB.
-_BLOCK_BYTES = 16e6
 
 def damper_model_of(suspension) -> DamperModel:
     """The :class:`DamperModel` of a suspension design, checked.
@@ -59,11 +49,7 @@ def damper_model_of(suspension) -> DamperModel:
 
 
 def kernel_model(suspension) -> tuple:
-    """What the kernels take of a suspension's damper: ``(laws, switching, command_is_level, p)``.
-
-    ``laws`` is the model's code for the package's own models (the kernels call their laws
-    directly) and the tuple of its compiled laws for any other (called as function values).
-    """
+    """What the plate's kernels take of a suspension's damper: ``(laws, switching, command_is_level, p)``."""
     model = damper_model_of(suspension)
     laws = model.kernel_code if model.kernel_code else model.laws
     return laws, model.switching, model.level == "command", tuple(suspension.parameter_vector())
@@ -79,72 +65,79 @@ def _mass(mass) -> float:
     return value
 
 
-def _design_vector(suspension, mass: float) -> tuple:
-    # Order: kernels.Q_MASS, Q_STIFFNESS, Q_LEVEL, Q_DAMPERS.
-    return (float(mass), float(suspension.total_stiffness), suspension.level, float(suspension.n_dampers))
+def damper_element(suspension, row: Mapping[str, float], name: str = "damper", level=None) -> Element:
+    """The damper(s) of a suspension design as one element along `row` (the inverse of
+    :meth:`Element.suspension`): its model, level, parameters and command dynamics, its
+    ``n_dampers`` as the element's count.
+
+    Parameters
+    ----------
+    suspension : Passive, Skyhook, MRBoucWen, MRLuGre or DamperSuspension
+    row : Mapping[str, float]
+        The relative coordinate the damper acts along.
+    name : str
+        The element's name.
+    level : float, optional
+        The damper's level (c, c_sky, command or level) instead of the design's.
+    """
+    damper_model_of(suspension)
+    model = next((key for key, cls in SUSPENSION_TYPES.items() if type(suspension) is cls), suspension.model
+                 if hasattr(suspension, "model") else None)
+    values = {f.name: getattr(suspension, f.name) for f in dataclasses.fields(suspension)
+              if f.name not in ("k", "n_dampers", "model")}
+    if level is not None:
+        values[suspension.level_variable] = float(level)
+    return Element(name, "damper", row, {"model": model, **values}, count=int(suspension.n_dampers))
 
 
-def viscous_rate(suspension, mass: float, level=None) -> float:
-    """Damping rate ``n_dampers c / m`` of a viscous design (c or c_sky) [1/s]; 0 for an MR model.
-
-    RK4 on ``x'' = -(c / m) (x' - u')`` is stable for ``h c / m < 2.78``; the default sub-steps
-    keep ``h c / m`` at most :data:`MAX_STEP_RATE_PRODUCT`.
+def unit_structure(suspension, mass, axis: str = "x", weighting: str | None = None) -> Structure:
+    """A unit as a platform: the coordinate ``platform`` on its four springs and its damper(s)
+    between it and the base axis `axis`; one output, the platform's absolute acceleration.
 
     Parameters
     ----------
     suspension : Passive, Skyhook, MRBoucWen, MRLuGre or DamperSuspension
     mass : float
         Platform mass [kg].
-    level : float or array_like, optional
-        Damping coefficient(s) [N s/m] to use instead of the design's (a batch's candidates).
+    axis : str
+        The record axis the base moves in.
+    weighting : str, optional
+        The output's ISO 2631-1 weighting; default its axis's.
+
+    References
+    ----------
+    .. [1] The study, Eq. 1-2 (the unit), SPEC 2.
     """
-    model = damper_model_of(suspension)
-    if model.level not in ("c", "c_sky"):
-        return 0.0
-    value = suspension.level if level is None else np.max(np.asarray(level, dtype=float))
-    return float(max(0.0, value) * float(suspension.n_dampers) / mass)
+    row = {"platform": 1.0, axis: -1.0}
+    springs = Element("springs", "spring", row, {"k": float(suspension.k)}, count=SPRINGS_PER_UNIT)
+    output = Output("platform", {"platform": 1.0}, axis, weighting=weighting or "")
+    return Structure(suspension.label(), ("platform",), [[_mass(mass)]], (axis,),
+                     (springs, damper_element(suspension, row)), (output,))
 
 
 def default_substeps(suspension, mass: float, fs: float, level=None) -> int:
     """Integration sub-steps per sample interval used when none are given.
 
-    The number depends on the model type, its parameter set and force-size factor, the mass
-    and the sampling rate; the design variables (k, c, c_sky, command) enter only where a
-    viscous design's damping rate ``c / m`` (:func:`viscous_rate`) needs more sub-steps than
-    the rest allows (a near-rigid damper, e.g. c = 1e6 N s/m on 220 kg). A batch uses the
-    largest rate over its candidates (`level`), so a batch and a single run of one of its
-    candidates are bit-identical whenever no candidate needs more than the model's default
-    sub-steps, true for every interval of the study's files (there h c / m < 0.03).
+    Those of the unit as a platform (:func:`.structure_run.default_substeps`): at least
+    :data:`INTEGRATION_RATE` / fs, enough that the sub-step times the unit's fastest rate (its
+    natural frequency, its damping rate c / m, the damper model's own rate at the top of its
+    command range) is at most :data:`MAX_STEP_RATE_PRODUCT`; even.
 
     Parameters
     ----------
     suspension : Passive, Skyhook, MRBoucWen, MRLuGre or DamperSuspension
-        The model (its design variables are not used).
+        The model (its design variables enter through its rates).
     mass : float
         Platform mass [kg].
     fs : float
         Sampling rate of the base motion [1/s].
-
-    Returns
-    -------
-    int
-        ``max(ceil(rate / fs), ceil(lambda / (0.5 fs)), ceil((c / m) / (0.5 fs)))`` rounded up to an even number, with
-        rate :data:`INTEGRATION_RATE` and lambda the fastest mechanical rate the damper model
-        states at the top of its parameter set's command range (``DamperModel.fastest_rate``;
-        Bouc-Wen: c1/m; LuGre: the bristle stick frequency and damping rate). Even, so that the half-sample instants
-        of the interval-mean acceleration are sub-step nodes (an odd number uses the RK4
-        dense output there, less accurate across a switch).
+    level : float or array_like, optional
+        Damper level(s) instead of the design's (a batch's candidates: the largest).
     """
     damper_model_of(suspension)
-    mass = _mass(mass)
-    fs = float(fs)
-    n = math.ceil(INTEGRATION_RATE / fs - 1e-9)
-    rate = suspension.fastest_rate(mass)
-    n = max(n, math.ceil(rate / (MAX_STEP_RATE_PRODUCT * fs) - 1e-9), 1)
-    rate = viscous_rate(suspension, mass, level)
-    if rate > MAX_STEP_RATE_PRODUCT * fs * n:  # only then: every other default stays exactly as it was
-        n = math.ceil(rate / (MAX_STEP_RATE_PRODUCT * fs) - 1e-9)
-    return int(n + n % 2)
+    if level is not None:
+        suspension = suspension.replace(**{suspension.level_variable: float(np.max(np.asarray(level, dtype=float)))})
+    return structure_run.default_substeps(unit_structure(suspension, mass), float(fs))
 
 
 def _substeps(substeps, suspension, mass, fs, level=None) -> int:
@@ -172,37 +165,22 @@ def _base_window(base, start, duration):
     except (TypeError, ValueError):
         raise InputError(f"start must be a number of seconds, got {start!r}") from None
     window = base.window(start, duration)
-    # Fresh writable copies: one array type for the compiled kernels whatever the caller passes.
-    u = np.array(window.displacement, dtype=float, order="C", copy=True)
-    ud = np.array(window.velocity, dtype=float, order="C", copy=True)
-    if u.size < 2:
-        raise InputError(f"the simulated window has {u.size} sample(s); give a duration of at least 2 samples")
-    t0 = round(start * base.fs) / base.fs
-    return window, u, ud, float(base.fs), t0
+    if window.acceleration.size < 2:
+        raise InputError(f"the simulated window has {window.acceleration.size} sample(s); give a duration of at "
+                         "least 2 samples")
+    return window, float(base.fs), round(start * base.fs) / base.fs
 
 
-def _delay_steps(suspension, fs: float, substeps: int) -> int:
-    # The delay is applied in whole sub-steps.
-    return int(round(getattr(suspension, "delay", 0.0) * fs * substeps))
-
-
-def _lag(suspension) -> float:
-    return float(getattr(suspension, "lag", 0.0))
-
-
-def diverged_message(label: str, t: float, substeps: int) -> str:
-    return (
-        f"{label} diverged at t = {t:.4g} s; reduce the time step (substeps={2 * substeps} or more) "
-        f"or check that the design values are physical"
-    )
+def _axis(base) -> str:
+    return base.name if base.name in ("x", "y", "z") else "x"
 
 
 def simulate(suspension, mass, base, duration=None, *, start=0.0, substeps=None) -> SimulationResult:
     """Simulate one platform unit on one axis of a base motion record.
 
     Integrates the unit's equation of motion (Eq. 1-2, 3-7, 8-15 or 16-26 depending on the
-    model) from its static equilibrium, driven by the base displacement and velocity, with the
-    compiled fixed-step scheme of :mod:`~platform_suspension.simulation.integrator`.
+    model) from its static equilibrium, relative to the base and driven by its acceleration,
+    with the element scheme (:mod:`~platform_suspension.simulation.scheme`).
 
     Parameters
     ----------
@@ -237,41 +215,29 @@ def simulate(suspension, mass, base, duration=None, *, start=0.0, substeps=None)
     ----------
     .. [1] The study, Eq. 1-26.
     """
-    laws, switching, command_is_level, p = kernel_model(suspension)
+    model = damper_model_of(suspension)
     mass = _mass(mass)
-    window, u, ud, fs, t0 = _base_window(base, start, duration)
+    window, fs, t0 = _base_window(base, start, duration)
     substeps = _substeps(substeps, suspension, mass, fs)
-    q = _design_vector(suspension, mass)
-    n = u.size
-    hist = np.empty((unit_kernels.OUT_ROWS, n))
-    acc = np.empty(n)
-    status, index, _ = call_kernel(
-        unit_kernels.integrate_unit, laws, switching, command_is_level, q, p, u, ud, fs, substeps, _delay_steps(suspension, fs, substeps),
-        _lag(suspension), True, hist, acc
-    )
-    if status != kernels.STATUS_OK:
-        raise SimulationError(diverged_message(suspension.label(), t0 + index / fs, substeps))
-    hist.setflags(write=False)
-    base_u = u.copy()
-    base_u.setflags(write=False)
-    time = t0 + np.arange(n) / fs
-    time.setflags(write=False)
-    return SimulationResult(
-        time=time,
-        displacement=hist[unit_kernels.OUT_DISPLACEMENT],
-        velocity=hist[unit_kernels.OUT_VELOCITY],
-        relative_displacement=hist[unit_kernels.OUT_RELATIVE_DISPLACEMENT],
-        relative_velocity=hist[unit_kernels.OUT_RELATIVE_VELOCITY],
-        acceleration=hist[unit_kernels.OUT_ACCELERATION],
-        damper_force=hist[unit_kernels.OUT_FORCE],
-        command=hist[unit_kernels.OUT_COMMAND],
-        base_displacement=base_u,
-        fs=fs,
-        suspension=suspension,
-        mass=mass,
-        static_offset=float(call_kernel(kernels.static_offset, laws, q, p)),
-        substeps=substeps,
-    )
+    structure = unit_structure(suspension, mass, _axis(base))
+    run = run_on_base(structure, window.acceleration, window.velocity[:1], fs, start_s=t0, substeps=substeps)
+    r = run.relative_coordinates[0]
+    rd = run.relative_velocities[0]
+    command = run.element_command[0] if run.scheme_elements else np.zeros_like(r)
+    base_u = np.array(window.displacement, dtype=float)
+    # The base velocity the scheme integrates (and a skyhook law measures): the exact integral of
+    # the acceleration's first-order hold from the first sample's velocity.
+    a, period = window.acceleration, 1.0 / fs
+    base_v = np.cumsum(np.concatenate((window.velocity[:1], 0.5 * period * (a[:-1] + a[1:]))))
+    p = np.array(suspension.parameter_vector(), dtype=float)
+    histories = dict(displacement=base_u + r, velocity=base_v + rd, relative_displacement=r,
+                     relative_velocity=rd, acceleration=run.output_acceleration[0], damper_force=run.force("damper"),
+                     command=command, base_displacement=base_u, time=run.time)
+    for h in histories.values():
+        h.setflags(write=False)
+    return SimulationResult(fs=fs, suspension=suspension, mass=mass, substeps=substeps,
+                            static_offset=float(model.static_offset(tuple(p), float(suspension.total_stiffness))),
+                            **histories)
 
 
 def _candidate_arrays(suspension, designs: Mapping) -> tuple[dict[str, np.ndarray], int]:
@@ -333,8 +299,11 @@ def simulate_batch(suspension, designs, mass, base, duration=None, *, start=0.0,
     -------
     BatchMetrics
         f_acc (Eq. 28), f_disp (Eq. 29) and the peak relative displacement of each candidate,
-        bit-identical to ``simulate(...).metrics(weighting)`` of the same design and reproducible
-        run to run.
+        reproducible run to run. An MR or skyhook candidate's equal those of
+        ``simulate(...).metrics(weighting)`` of the same design to the scheme's rounding; a
+        passive candidate runs by its exact discretisation with the weighting as a recursive
+        filter (:mod:`.linear`), within the RK4 run's own error and the recursive weighting's
+        (about 1e-5) of it.
 
     Raises
     ------
@@ -351,21 +320,19 @@ def simulate_batch(suspension, designs, mass, base, duration=None, *, start=0.0,
 
     Notes
     -----
-    The candidates run in parallel over numba's threads (``numba.set_num_threads``) in
-    blocks; the acceleration histories of one block are weighted together
-    (:func:`platform_suspension.iso2631.weighted_rms`) and then discarded. The RMS relative
-    displacement is accumulated inside the kernel.
+    The unit as a platform (:func:`unit_structure`) in a batch of the element scheme
+    (:func:`.structure_run.batch_on_base`): the candidates run in parallel over numba's threads
+    in blocks, their weighted RMS taken block by block; the RMS relative displacement is
+    accumulated inside the kernel.
 
     References
     ----------
     .. [1] The study, Eq. 27-29.
     """
-    from ..iso2631 import weighted_rms
-
-    laws, switching, command_is_level, p = kernel_model(suspension)
+    damper_model_of(suspension)
     mass = _mass(mass)
     arrays, n_cand = _candidate_arrays(suspension, designs)
-    window, u, ud, fs, t0 = _base_window(base, start, duration)
+    window, fs, t0 = _base_window(base, start, duration)
     level_name = suspension.level_variable
     k = arrays.get("k", np.full(n_cand, float(suspension.k)))
     level = arrays.get(level_name, np.full(n_cand, float(getattr(suspension, level_name))))
@@ -389,38 +356,21 @@ def simulate_batch(suspension, designs, mass, base, duration=None, *, start=0.0,
                 CommandRangeWarning,
                 stacklevel=2,
             )
-    q = np.empty((n_cand, kernels.Q_SIZE))
-    q[:, kernels.Q_MASS] = mass
-    q[:, kernels.Q_STIFFNESS] = SPRINGS_PER_UNIT * k  # exact, as the model's total_stiffness
-    q[:, kernels.Q_LEVEL] = level
-    q[:, kernels.Q_DAMPERS] = float(suspension.n_dampers)
-    delay_steps = _delay_steps(suspension, fs, substeps)
-    lag = _lag(suspension)
-    n = u.size
-    rows = int(max(1, min(n_cand, _BLOCK_BYTES // (8 * n))))
-    acc = np.empty((rows, n))
-    sum_r2 = np.empty(rows)
-    peak_r = np.empty(rows)
-    status = np.empty(rows, dtype=np.int64)
-    index = np.empty(rows, dtype=np.int64)
-    a_w = np.empty(n_cand)
-    r_rms = np.empty(n_cand)
-    r_peak = np.empty(n_cand)
-    for i0 in range(0, n_cand, rows):
-        i1 = min(n_cand, i0 + rows)
-        m = i1 - i0
-        call_kernel(unit_kernels.integrate_batch, laws, switching, command_is_level, q[i0:i1], p, u, ud, fs, substeps, delay_steps, lag,
-                    acc[:m], sum_r2[:m], peak_r[:m], status[:m], index[:m])
-        failed = np.flatnonzero(status[:m] != kernels.STATUS_OK)
-        if failed.size:
-            j = int(failed[0])
-            label = _candidate_label(suspension, level_name, k[i0 + j], level[i0 + j])
-            raise SimulationError(
-                f"candidate {i0 + j}: " + diverged_message(label, t0 + index[j] / fs, substeps)
-            )
-        a_w[i0:i1] = weighted_rms(acc[:m], fs, weighting, axis=-1)
-        r_rms[i0:i1] = np.sqrt(sum_r2[:m] / n)
-        r_peak[i0:i1] = peak_r[:m]
+    if weighting not in _WEIGHTING_AXES.values() and weighting not in _WEIGHTING_AXES:
+        raise InputError(f"weighting {weighting!r} does not apply to a unit's acceleration; give "
+                         f"{' or '.join(_WEIGHTING_AXES)}")
+    structure = unit_structure(suspension, mass, _axis(base), weighting)
+    columns = {"springs.k": k, f"damper.{level_name}": level}
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", CommandRangeWarning)  # warned above, once for the batch
+            m = batch_on_base(structure, columns, window.acceleration, window.velocity[:1], fs, start_s=t0,
+                              substeps=substeps)
+    except DesignDiverged as exc:
+        i = exc.design
+        label = _candidate_label(suspension, level_name, k[i], level[i])
+        raise SimulationError(f"candidate {i}: " + diverged_message(label, exc.time_s, exc.substeps)) from None
+    a_w, r_rms, r_peak = m.weighted_rms_acceleration[0].copy(), m.rms("springs").copy(), m.peak("springs").copy()
     for arr in (a_w, r_rms, r_peak):
         arr.setflags(write=False)
     return BatchMetrics(weighted_rms_acceleration=a_w, rms_relative_displacement=r_rms, n_candidates=n_cand,

@@ -17,7 +17,7 @@ import time
 #: Modules whose kernels compile when they load, in groups that compile independently (the
 #: shared helpers they all use compile in each group's process, a few seconds).
 KERNEL_GROUPS = (
-    ("platform_suspension.simulation.unit_kernels", "platform_suspension.simulation.stroke"),
+    ("platform_suspension.simulation.stroke",),
     ("platform_suspension.simulation.plate_kernels",),
 )
 #: Statements that compile the lazily compiled kernels of platform files (the element scheme,

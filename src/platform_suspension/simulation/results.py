@@ -6,7 +6,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .kernels import sum_of_squares
 
 
 @dataclass(frozen=True)
@@ -87,7 +86,9 @@ class SimulationResult:
     displacement : numpy.ndarray
         Absolute platform displacement x about its static position u + r_eq [m].
     velocity : numpy.ndarray
-        Absolute platform velocity x' [m/s].
+        Absolute platform velocity x' [m/s], as a skyhook law measures it: x' - u' plus the base
+        velocity integrated from the base acceleration (linear between samples) from its first
+        sample's value.
     relative_displacement : numpy.ndarray
         Relative displacement x - u about the static equilibrium r_eq [m].
     relative_velocity : numpy.ndarray
@@ -148,8 +149,8 @@ class SimulationResult:
         Returns
         -------
         SimulationMetrics
-            Bit-identical to :func:`~platform_suspension.simulation.simulate_batch` for the
-            same design.
+            As :func:`~platform_suspension.simulation.simulate_batch` gives them for the same
+            design (an MR or skyhook design's to the scheme's rounding).
 
         References
         ----------
@@ -159,9 +160,8 @@ class SimulationResult:
 
         # The same call on a one-row block as the batch makes on its blocks.
         a_w = float(weighted_rms(self.acceleration[np.newaxis, :], self.fs, weighting, axis=-1)[0])
-        n = self.n_samples
-        r_rms = float(np.sqrt(sum_of_squares(self.relative_displacement) / n))
-        f_rms = float(np.sqrt(sum_of_squares(self.damper_force) / n))
+        r_rms = float(np.sqrt(np.mean(self.relative_displacement ** 2)))
+        f_rms = float(np.sqrt(np.mean(self.damper_force ** 2)))
         return SimulationMetrics(
             weighted_rms_acceleration=a_w,
             rms_relative_displacement=r_rms,

@@ -29,6 +29,7 @@ from typing import Mapping
 import numpy as np
 
 from ..errors import InputError
+from ..iso2631.weightings import WEIGHTINGS
 
 #: Record axes a base may move in.
 BASE_AXES = ("x", "y", "z")
@@ -182,6 +183,8 @@ class Output:
         Multiplying factor of its weighted RMS [-] (ISO 2631-1 k).
     travel : Mapping[str, float] or None
         The travel tracked for it; default the point relative to the base, ``o . (q - E b)``.
+    weighting : str
+        Its ISO 2631-1 frequency weighting; default its axis's (Wd for x, y; Wk for z).
     """
 
     name: str
@@ -189,10 +192,7 @@ class Output:
     axis: str
     factor: float = 1.0
     travel: Mapping[str, float] | None = None
-
-    @property
-    def weighting(self) -> str:
-        return AXIS_WEIGHTINGS[self.axis]
+    weighting: str = ""
 
 
 @dataclass(frozen=True, eq=False)
@@ -310,7 +310,10 @@ class Structure:
             raise InputError(f"{where}.axis {o.axis!r} is unknown; choose one of {', '.join(AXIS_WEIGHTINGS)}")
         factor = _number(o.factor, f"{where}.factor", positive=True)
         travel = None if o.travel is None else _row(o.travel, f"{where}.travel", self.coordinates + self.base)
-        return dataclasses.replace(o, acceleration=acc, factor=factor, travel=travel)
+        weighting = str(o.weighting or AXIS_WEIGHTINGS[o.axis])
+        if weighting not in WEIGHTINGS:
+            raise InputError(f"{where}.weighting {weighting!r} is unknown; choose one of {', '.join(WEIGHTINGS)}")
+        return dataclasses.replace(o, acceleration=acc, factor=factor, travel=travel, weighting=weighting)
 
     def _split(self, row: Mapping[str, float]) -> tuple[np.ndarray, np.ndarray]:
         g = np.array([row.get(c, 0.0) for c in self.coordinates])

@@ -151,7 +151,13 @@ class StructureRun:
         return self.element_deflection[[e.name for e in self.structure.elements].index(element)]
 
     def force(self, element: str) -> np.ndarray:
-        """The force of an element the scheme integrates [N] (its count included)."""
+        """An element's force [N] (its count included): a spring's k d, a viscous damper's c d' (d'
+        from the coordinates' rates), the scheme's force of any other."""
+        e = self.structure.element(element)
+        if e.kind == "spring":
+            return e.count * e.values["k"] * self.deflection(element)
+        if e.linear:
+            return e.count * e.values["c"] * (self.structure.coordinate_row(e.row) @ self.relative_velocities)
         return self.element_force[self.scheme_elements.index(element)]
 
     def _index(self, output: str) -> int:
@@ -173,11 +179,7 @@ class StructureRun:
             d = self.element_deflection[i]
             extra = {}
             if e.linear:
-                # A spring's force k d, a viscous damper's c d' (d' from the coordinates' rates).
-                if e.kind == "spring":
-                    f = e.count * e.values["k"] * d
-                else:
-                    f = e.count * e.values["c"] * (self.structure.coordinate_row(e.row) @ self.relative_velocities)
+                f = self.force(e.name)
                 extra = dict(rms_force_N=float(np.sqrt(np.mean(f * f))), peak_force_N=float(np.max(np.abs(f))))
             elif e.name in self.scheme_elements:
                 j = self.scheme_elements.index(e.name)

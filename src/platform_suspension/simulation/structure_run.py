@@ -36,6 +36,15 @@ BATCH_VALUES = {"spring": ("k",), "passive": ("c",), "skyhook": ("c_sky",), "mr-
 BLOCK_BYTES = 64e6
 
 
+class DesignDiverged(SimulationError):
+    """A design of a batch diverged: which (`design`, its index), when (`time_s` [s]) and with
+    how many sub-steps per sample (`substeps`)."""
+
+    def __init__(self, message: str, design: int, time_s: float, substeps: int):
+        super().__init__(message)
+        self.design, self.time_s, self.substeps = int(design), float(time_s), int(substeps)
+
+
 @dataclass(frozen=True, eq=False)
 class StructureArrays:
     """The arrays of one design (:func:`.scheme.integrate` names them)."""
@@ -196,15 +205,35 @@ def simulate_structure(structure: Structure, record, duration_s: float | None = 
     -------
     StructureRun
     """
+    acc, vel0, fs = base_motion(structure, record, start_s, duration_s, highpass_hz)
+    return run_on_base(structure, acc, vel0, fs, start_s=start_s, substeps=substeps)
+
+
+def run_on_base(structure: Structure, base_acceleration, base_velocity0, fs: float, *, start_s: float = 0.0,
+                substeps: int | None = None) -> StructureRun:
+    """One design driven by given base accelerations (:func:`simulate_structure` without the record).
+
+    Parameters
+    ----------
+    structure : Structure
+    base_acceleration : (m, N) array
+        The base's acceleration in each of its axes at the samples [m/s^2].
+    base_velocity0 : (m,) array
+        The base's velocity at the first sample [m/s] (a skyhook law measures it).
+    fs : float
+        Sampling rate [1/s]; `start_s` [s] the first sample's time in its record.
+    substeps : int, optional
+        Sub-steps per sample interval; default :func:`default_substeps`.
+    """
     from .scheme import STATUS_OK
 
-    acc, vel0, fs = base_motion(structure, record, start_s, duration_s, highpass_hz)
+    acc = np.ascontiguousarray(np.asarray(base_acceleration, dtype=float).reshape(len(structure.base), -1))
+    vel0 = np.asarray(base_velocity0, dtype=float).reshape(len(structure.base))
     n_steps = _substeps(structure, fs, substeps)
     a = structure_arrays(structure, 1.0 / (fs * n_steps))
     status, index, rows, acc_out, element_stats = _stored_run(a, acc, vel0, np.zeros((0, 0)), fs, n_steps)
     if status != STATUS_OK:
-        raise SimulationError(f"{structure.name}: the simulation diverged at t = {start_s + index / fs:.3f} s "
-                              f"({n_steps} sub-steps per sample); give more sub-steps or check the design")
+        raise SimulationError(diverged_message(structure.name, start_s + index / fs, n_steps))
     no_travel = len(structure.outputs)
     return StructureRun(
         structure=structure, fs=fs, start_s=float(start_s), substeps=n_steps, base_acceleration=acc,
@@ -212,6 +241,12 @@ def simulate_structure(structure: Structure, record, duration_s: float | None = 
         output_travel=rows["travel"][:no_travel], element_deflection=rows["travel"][no_travel:],
         scheme_elements=a.scheme_elements, element_force=rows["force"], element_command=rows["command"],
         element_stats=element_stats, element_internal=rows["internal"])
+
+
+def diverged_message(label: str, t: float, substeps: int) -> str:
+    """What a run of `label` that diverged at `t` [s] with `substeps` sub-steps per sample says."""
+    return (f"{label} diverged at t = {t:.4g} s; reduce the time step (substeps={2 * substeps} or more) "
+            f"or check that the design values are physical")
 
 
 def _stored_run(a: StructureArrays, base_acc, base_vel0, imposed, fs: float, substeps: int):
@@ -294,28 +329,29 @@ def _design_columns(structure: Structure, designs: Mapping) -> tuple[dict[str, n
 
 
 def _batch_arrays(structure: Structure, columns: Mapping[str, np.ndarray], nd: int, substep_s: float):
-    """AK, AC (nd, n, n) and ER (nd, ne, 4) of every design; the shared arrays of the first."""
-    first = structure.with_values({k: float(v[0]) for k, v in columns.items()})
-    shared = structure_arrays(first, substep_s)
+    """AK, AC (nd, n, n) and ER (nd, ne, 4) of every design, each from its own values alone (so a
+    design's numbers do not depend on the batch it runs in), and the shared arrays."""
+    structure.with_values({k: float(v[0]) for k, v in columns.items()})  # checks the values' kinds
+    shared = structure_arrays(structure, substep_s)
     Minv = np.linalg.inv(structure.mass_matrix)
-    AK = np.repeat(shared.AK[np.newaxis], nd, axis=0)
-    AC = np.repeat(shared.AC[np.newaxis], nd, axis=0)
+    n = len(structure.coordinates)
+    varied = {key.partition(".")[0]: (key.partition(".")[2], values) for key, values in columns.items()}
+    K = np.zeros((nd, n, n))
+    C = np.zeros((nd, n, n))
     ER = np.repeat(shared.ER[np.newaxis], nd, axis=0)
-    for key, values in columns.items():
-        name, _, var = key.partition(".")
-        e = first.element(name)
-        change = values - values[0]
+    for e in structure.elements:  # the order of Structure.stiffness_matrix / damping_matrix
+        var, values = varied.get(e.name, (None, None))
         if e.linear:
+            key = "k" if e.kind == "spring" else "c"
+            value = values if var == key else np.full(nd, float(e.values[key]))
             g = structure.coordinate_row(e.row)
-            unit = e.count * (Minv @ np.outer(g, g))
-            target = AK if var == "k" else AC
-            target += change[:, np.newaxis, np.newaxis] * unit
-        else:
-            i = shared.scheme_elements.index(name)
+            (K if key == "k" else C)[...] += (e.count * value)[:, np.newaxis, np.newaxis] * np.outer(g, g)
+        elif var is not None:
+            i = shared.scheme_elements.index(e.name)
             ER[:, i, el.ER_LEVEL] = values
             if _level_is_command(e.suspension().damper_model):
                 ER[:, i, el.ER_ON] = values
-    return AK, AC, ER, shared, first
+    return Minv @ K, Minv @ C, ER, shared
 
 
 def simulate_structure_batch(structure: Structure, designs: Mapping, record, duration_s: float | None = None, *,
@@ -341,15 +377,24 @@ def simulate_structure_batch(structure: Structure, designs: Mapping, record, dur
         linear run keeps inside their gaps (they exert no force there); the others by the
         scheme (the weighting exact, as a single run's).
     """
-    columns, nd = _design_columns(structure, designs)
     acc, vel0, fs = base_motion(structure, record, start_s, duration_s, highpass_hz)
+    return batch_on_base(structure, designs, acc, vel0, fs, start_s=start_s, substeps=substeps)
+
+
+def batch_on_base(structure: Structure, designs: Mapping, base_acceleration, base_velocity0, fs: float, *,
+                  start_s: float = 0.0, substeps: int | None = None) -> StructureBatchMetrics:
+    """Many designs driven by given base accelerations (:func:`simulate_structure_batch` without
+    the record; the base's arrays as :func:`run_on_base` takes them)."""
+    columns, nd = _design_columns(structure, designs)
+    acc = np.ascontiguousarray(np.asarray(base_acceleration, dtype=float).reshape(len(structure.base), -1))
+    vel0 = np.asarray(base_velocity0, dtype=float).reshape(len(structure.base))
     N = acc.shape[1]
     if substeps is None:
         fastest = {k: (float(v.max()) if k.endswith((".k", ".c", ".c_sky")) else float(v[np.argmax(v)]))
                    for k, v in columns.items()}
         substeps = default_substeps(structure.with_values(fastest), fs)
     n_steps = _substeps(structure, fs, substeps)
-    AK, AC, ER, a, first = _batch_arrays(structure, columns, nd, 1.0 / (fs * n_steps))
+    AK, AC, ER, a = _batch_arrays(structure, columns, nd, 1.0 / (fs * n_steps))
     factors = np.array([o.factor for o in structure.outputs])
     no, nt = a.O.shape[0], a.D.shape[0]
     if a.linear:
@@ -400,8 +445,9 @@ def _scheme_batch(structure, a: StructureArrays, AK, AC, ER, acc, vel0, fs, n_st
         if bad.size:
             i = int(bad[0])
             design = ", ".join(f"{k} = {v[lo + i]:.6g}" for k, v in columns.items())
-            raise SimulationError(f"{structure.name}: design {design} diverged at t = "
-                                  f"{start_s + index[i] / fs:.3f} s ({n_steps} sub-steps); narrow its interval")
+            time_s = start_s + index[i] / fs
+            raise DesignDiverged(f"{structure.name}: design {design} diverged at t = {time_s:.3f} s ({n_steps} "
+                                 f"sub-steps); narrow its interval or give more sub-steps", lo + i, time_s, n_steps)
         for o, out in enumerate(structure.outputs):
             weighted[o, lo:hi] = weighted_rms(acc_out[:, o, :], fs, out.weighting, axis=-1)
         travel[:, :, lo:hi] = np.moveaxis(travel_stats, 0, -1)
