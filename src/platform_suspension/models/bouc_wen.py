@@ -10,7 +10,7 @@ The hysteretic variable z is stiff: it relaxes onto its envelope at about
 (1.7e3 1/s for the SD-1000 at 2.25 V), far above what an explicit step can follow. Its update
 over a step with the kinematics held is backward Euler (:func:`bouc_wen_z_update`), solved by
 Newton's method inside an explicit bracket of the root: L-stable, z lands on its envelope
-however large the step and never overshoots it. The integrators combine three updates into a
+however large the step and never overshoots it. The scheme combines three updates into a
 second-order extrapolation (:func:`z_end`).
 
 Parameter vector (:func:`bouc_wen_vector`): ``[c0a, c0b, c1a, c1b, k0, k1, x0, alpha_a,

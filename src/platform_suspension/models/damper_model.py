@@ -25,9 +25,9 @@ command follows the on-off skyhook law, and five compiled functions with fixed s
     springs of total stiffness ``total_stiffness`` [N/m] (a preloaded damper shifts it).
 
 ``p`` is the parameter vector, a tuple of :data:`PARAMETER_VECTOR_SIZE` floats (a tuple is
-passed by value into compiled code). The integrators take the five functions as first-class
-function values, so one compiled (and cached) integrator serves every model, a model written
-outside the package included: it needs no edit anywhere else. Models without internal states
+passed by value into compiled code). The compiled scheme takes the five functions as
+first-class function values, so one compiled (and cached) scheme serves every model, a model
+written outside the package included: it needs no edit anywhere else. Models without internal states
 use :func:`no_preparation`, :func:`no_internal_state_mid`, :func:`no_internal_state_end` and
 :func:`no_static_offset`.
 
@@ -91,9 +91,9 @@ def _laws_type():
 #: values of the fixed signatures above, so one compiled kernel serves every model.
 LAWS_TYPE = _laws_type()
 
-#: Codes of the package's own models: the integrators call their laws directly (inlined, the
-#: fast path; :mod:`platform_suspension.simulation.laws`). Any other model keeps GENERIC and is
-#: called through its laws as function values.
+#: Codes of the package's own models: the scheme calls their laws directly (inlined, the fast
+#: path; :mod:`platform_suspension.simulation.element_laws`). Any other model keeps GENERIC and
+#: is called through its laws as function values.
 GENERIC, VISCOUS_CODE, SKYHOOK_CODE, BOUC_WEN_CODE, LUGRE_CODE = 0, 1, 2, 3, 4
 
 #: Command laws a model can follow.
@@ -178,8 +178,8 @@ class DamperModel:
     references : tuple of str
         Where the model comes from.
     kernel_code : int, default GENERIC
-        Only the package's own models set it: the code by which the integrators call their
-        laws directly. Any other model keeps the default.
+        Only the package's own models set it: the code by which the scheme calls their laws
+        directly. Any other model keeps the default.
     """
 
     name: str
@@ -233,7 +233,7 @@ class DamperModel:
 
     @property
     def laws(self) -> tuple:
-        """The compiled laws in the order the integrators take them:
+        """The compiled laws in the order the scheme takes them:
         ``(prepare, force, z_mid, z_end, static_offset)``."""
         return (self.prepare, self.force, self.z_mid, self.z_end, self.static_offset)
 

@@ -8,7 +8,7 @@ static position; beyond it a contact spring and damper:
 
 so the stop pushes the travel back and never pulls (a separating contact with a fast
 rebound leaves the stop rather than sticking to it). The contact side (``side``: +1, -1 or
-0) is what the integrators hold over a step and locate the crossings of.
+0) is what the scheme holds over a step and locate the crossings of.
 
 Parameter vector: ``[k, gap, c, 0, ...]`` (:func:`end_stop_vector`).
 

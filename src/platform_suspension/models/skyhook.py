@@ -1,7 +1,7 @@
 """The idealised conventional skyhook damper (the study's Eq. 3-7), defined once.
 
 ``F_sa = c_sky x'`` while ``x' (x' - u') > 0``, else 0 (Eq. 5-7). The on-off condition is the
-model's command law, evaluated by the integrators (which locate its switches); the prepared
+model's command law, evaluated by the scheme (which locates its switches); the prepared
 command ``cc[0]`` is the law's state (1 on, 0 off) and the level is c_sky [N s/m].
 
 References

@@ -1,5 +1,10 @@
 """numba's notices the package's kernels silence, and the call of a kernel that takes laws.
 
+A kernel's form for the laws of models written outside the package takes them as first-class
+function values, a feature numba calls experimental on every compilation and call; inlined
+helpers can make numba's SSA pass note that a variable "is not in scope" (bookkeeping only).
+Both notices say nothing to a user and are silenced where such a form compiles or runs.
+
 Where the kernels are cached (a folder keyed by the hash of the compiled sources, so that no
 kernel is ever loaded from an older version of the code it inlines) is
 :mod:`platform_suspension._compiled`.
@@ -14,40 +19,10 @@ import contextlib
 _SCOPE_NOTICE = r"variable '.*' is not in scope\."
 
 
-def quiet_first_class_functions() -> None:
-    """Silence numba's notice that first-class function values are experimental.
-
-    The integrators take each damper model's compiled laws as function values (one cached
-    kernel for every model, a user's included); numba warns about that feature on every
-    compilation, which is noise to a user.
-    """
-    import warnings
-
-    from numba.core.errors import NumbaExperimentalFeatureWarning
-
-    warnings.filterwarnings("ignore", category=NumbaExperimentalFeatureWarning)
-
-
-def quiet_inlined_scope_check() -> None:
-    """Silence numba's pedantic notice that a variable of an inlined overload "is not in scope".
-
-    :func:`~.laws.law_stage` is inlined into every Runge-Kutta stage; when the plate's kernel
-    rebuilds its SSA form, numba's check finds the inlined branches' variables missing from
-    the caller's scope table (bookkeeping only: the kernels' results are bit-identical to the
-    per-law calls they replace, and the tests check them against analytic and SciPy results).
-    Only that check of numba's SSA pass is silenced.
-    """
-    import warnings
-
-    from numba.core.errors import NumbaIRAssumptionWarning
-
-    warnings.filterwarnings("ignore", message=_SCOPE_NOTICE, category=NumbaIRAssumptionWarning)
-
-
 @contextlib.contextmanager
 def quiet_compilation():
-    """Within it, numba compiles without the two notices above (a kernel compiled on first use
-    runs inside a caller's code, whose warning filters may not hold them)."""
+    """Within it, numba compiles and calls without the two notices above (a kernel compiled on
+    first use runs inside a caller's code, whose warning filters may not hold them)."""
     import warnings
 
     from numba.core.errors import NumbaExperimentalFeatureWarning, NumbaIRAssumptionWarning

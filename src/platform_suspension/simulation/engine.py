@@ -135,9 +135,12 @@ def default_substeps(suspension, mass: float, fs: float, level=None) -> int:
         Damper level(s) instead of the design's (a batch's candidates: the largest).
     """
     damper_model_of(suspension)
-    if level is not None:
-        suspension = suspension.replace(**{suspension.level_variable: float(np.max(np.asarray(level, dtype=float)))})
-    return structure_run.default_substeps(unit_structure(suspension, mass), float(fs))
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", CommandRangeWarning)  # a level's range is the caller's to warn of
+        if level is not None:
+            top = float(np.max(np.asarray(level, dtype=float)))
+            suspension = suspension.replace(**{suspension.level_variable: top})
+        return structure_run.default_substeps(unit_structure(suspension, mass), float(fs))
 
 
 def _substeps(substeps, suspension, mass, fs, level=None) -> int:

@@ -16,10 +16,7 @@ import time
 
 #: Modules whose kernels compile when they load, in groups that compile independently (the
 #: shared helpers they all use compile in each group's process, a few seconds).
-KERNEL_GROUPS = (
-    ("platform_suspension.simulation.stroke",),
-    ("platform_suspension.simulation.plate_kernels",),
-)
+KERNEL_GROUPS = ()
 #: Statements that compile the lazily compiled kernels of platform files (the element scheme,
 #: its batch and the linear fast path), run in a process of their own beside the groups.
 LAZY_KERNELS = ("from platform_suspension.simulation.structure_run import compile_kernels; compile_kernels()",)
