@@ -1,8 +1,9 @@
 """Speed of the 3-DOF plate simulation and of its reproduction (not a test).
 
 Times, on the embedded cabin record and the study's 20 s window: one run of each suspension
-type, a batch of one differential-evolution generation (40 candidates, numba threads over
-the candidates), the SciPy reference against the compiled kernel on one second, and with
+type on the element scheme, a batch of one differential-evolution generation (40 candidates:
+passive by the exact discretisation, the others by the scheme's numba threads over the
+candidates), the SciPy reference against the compiled scheme on one second, and with
 ``--reproduce`` the plate's three joint optimisations from scratch and, in the same process, the
 two-unit study's six: their ratio (target: at most 5) beside the ratio of the work the two
 searches do (designs times dampers evaluated per design), which no kernel can beat at a plate
@@ -58,13 +59,13 @@ def main() -> None:
             simulate_plate_reference(template, record, 1.0, start=d.window_start_s)
         except SimulationError as exc:
             # Two dampers per axis with continuously evaluated on-off laws slide: the adaptive
-            # solver cannot follow them (the compiled kernel's sub-step laws can).
+            # solver cannot follow them (the compiled scheme's sub-step laws can).
             reference_text = f"SciPy reference: {exc}"
         else:
             reference = time.perf_counter() - t
             compiled = single * 1.0 / d.integration_time_s
             reference_text = (f"SciPy reference {reference:5.1f} s per simulated second, "
-                              f"{reference / compiled:,.0f} x the compiled kernel")
+                              f"{reference / compiled:,.0f} x the compiled scheme")
         print(f"  {name:8s} substeps {run.substeps}: one {d.integration_time_s:g} s run {1e3 * single:7.1f} ms; "
               f"batch of 40 {batch:5.2f} s ({40 / batch:6.1f} designs/s); {reference_text}")
         # Against a unit run of the same model (the x unit's), per damper of the plate.

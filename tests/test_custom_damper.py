@@ -60,6 +60,20 @@ def test_on_the_plate_and_in_a_batch(record):
     assert batch.rms_relative_displacement[0] == single.rms_relative_displacement
 
 
+def test_on_the_plate_equal_coefficients_give_the_passive_plate(record):
+    # Each of a direction's two plate dampers carries half its unit's damper: a model written
+    # outside the package through a factor on its force (the element's force_scale), a viscous
+    # one through its coefficient (the damping matrix). The same law c d' either way.
+    custom = simulate_plate(PlateSuspension(_bilinear(4119.7, 1108.8, 1108.8), _bilinear(3691.4, 1169.1, 1169.1)),
+                            record, 3.0, start=10.0)
+    passive = simulate_plate(PlateSuspension(Passive(4119.7, 1108.8), Passive(3691.4, 1169.1)), record, 3.0,
+                             start=10.0)
+    assert custom.substeps == passive.substeps
+    np.testing.assert_allclose(custom.seat_acceleration, passive.seat_acceleration, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(custom.damper_force, passive.damper_force, rtol=0, atol=1e-6)
+    assert np.max(np.abs(passive.damper_force)) > 10.0
+
+
 def test_the_scipy_reference_reads_the_same_definition(record):
     design = _bilinear(4119.7, 1500.0, 700.0)
     base = record.axis("x")

@@ -175,7 +175,9 @@ def test_pareto_all_takes_the_suspensions_a_users_study_names(tmp_path, capsys):
 
 def test_a_plate_front_is_joint_and_its_points_are_the_plates_own_metrics(record, tmp_path, capsys):
     # A plate study optimises each suspension over x and y at once: its front is in (RMS resultant
-    # travel, a_V), and every point is what a single simulation of that design gives.
+    # travel, a_V), and every point is what a single simulation of that design gives (the passive
+    # batch by the exact discretisation, its weighting recursive, in the cabin's axes: a_V within
+    # 1e-4 on this 4 s window, 2e-5 measured; the travel within the RK4 scheme's error, 1e-9).
     from platform_suspension.simulation.plate import simulate_plate
 
     study = replace(load_study("plate-3dof"), integration_time_s=4.0)
@@ -187,8 +189,8 @@ def test_a_plate_front_is_joint_and_its_points_are_the_plates_own_metrics(record
     template = study.platform.template(study, unit)
     for p in cf.points[:2]:
         m = simulate_plate(template.replace(**p.parameters), record, 4.0, start=study.window_start_s).metrics()
-        assert p.objectives["rms_travel_m"] == m.rms_travel
-        assert p.objectives["total_value_m_s2"] == m.total_value
+        assert p.objectives["rms_travel_m"] == pytest.approx(m.rms_travel, rel=1e-8)
+        assert p.objectives["total_value_m_s2"] == pytest.approx(m.total_value, rel=1e-4)
     with pytest.raises(InputError, match="its front has no direction"):
         pareto_case(study, "passive", "x", record)
     with pytest.raises(InputError, match="k_x, c_x, k_y, c_y"):

@@ -6,8 +6,9 @@ from scipy.linalg import eigh
 
 from platform_suspension.errors import InputError
 from platform_suspension.excitation import AxisMotion, from_arrays
-from platform_suspension.simulation import simulate
 from platform_suspension.simulation.plate import plate_substeps, simulate_plate, simulate_plate_batch
+from platform_suspension.simulation.structure import Element, Output, Structure
+from platform_suspension.simulation.structure_run import simulate_structure
 from platform_suspension.models import MRBoucWen, MRLuGre, Passive, Skyhook
 from platform_suspension.models.plate import PlateSuspension, default_plate_geometry
 
@@ -39,13 +40,41 @@ UNIT_PAIRS = {
 }
 
 
+def unit_structure(unit, mass, axis):
+    """The 1-DOF unit of a design (SPEC 2: four springs of k, its damper or dampers) on one axis,
+    written out here as a platform of the element scheme."""
+    row = {"platform": 1.0, axis: -1.0}
+    if isinstance(unit, Passive):
+        values, count = {"model": "passive", "c": unit.c}, 1
+    elif isinstance(unit, Skyhook):
+        values, count = {"model": "skyhook", "c_sky": unit.c_sky}, 1
+    else:
+        values = {"model": "mr-bouc-wen" if isinstance(unit, MRBoucWen) else "mr-lugre", "command": unit.command,
+                  "parameter_set": unit.parameter_set, "force_scale": unit.scale, "delay": unit.delay}
+        if unit.command_lag is not None:
+            values["command_lag"] = unit.command_lag
+        count = unit.n_dampers
+    return Structure("unit", ("platform",), [[mass]], (axis,), (
+        Element("springs", "spring", row, {"k": unit.k}, 4), Element("damper", "damper", row, values, count)),
+        (Output("platform", {"platform": 1.0}, axis),))
+
+
+def unit_damper_force(run, structure):
+    """The unit's damper force [N] (all its dampers): the scheme's, or a viscous damper's c d'."""
+    if "damper" in run.scheme_elements:
+        return run.force("damper")
+    return structure.element("damper").values["c"] * run.relative_velocities[0]
+
+
 @pytest.mark.parametrize("kind", sorted(UNIT_PAIRS))
 def test_centred_plate_equals_two_independent_units(record, kind):
     """Centred mass + symmetric layout: each direction is the 1-DOF unit, and no rotation.
 
-    Passive: to rounding. Switching laws: the plate's sub-steps are also split where the other
-    direction's dampers switch, so the two agree to far better than the integration error
-    (the 1-DOF unit at 8 times the sub-steps), not bit for bit.
+    The unit is written out as its own platform of the same scheme. Passive: to rounding.
+    Switching laws: the plate's sub-steps are also split where the other direction's dampers
+    switch, so the two agree within a fraction of the integration error (the unit at 8 times
+    the sub-steps; measured: skyhook 2e-7 of it, MR with delay and lag 0.006, MR 0.11 in y,
+    the LuGre dampers' sub-steps split where the Bouc-Wen damper switches), not bit for bit.
     """
     ux, uy = UNIT_PAIRS[kind]
     g = default_plate_geometry().centred()
@@ -55,22 +84,25 @@ def test_centred_plate_equals_two_independent_units(record, kind):
     m = res.metrics()
     assert np.all(res.rotation == 0.0)
     for i, (unit, axis) in enumerate(((ux, "x"), (uy, "y"))):
-        ref = simulate(unit, g.mass, record.axis(axis), substeps=s)
-        scale = np.max(np.abs(ref.relative_displacement))
-        difference = np.max(np.abs(res.seat_relative_displacement[i] - ref.relative_displacement)) / scale
+        structure = unit_structure(unit, g.mass, axis)
+        ref = simulate_structure(structure, record, substeps=s)
+        travel = ref.output_travel[0]
+        scale = np.max(np.abs(travel))
+        difference = np.max(np.abs(res.seat_relative_displacement[i] - travel)) / scale
         a_w = (m.weighted_rms_acceleration_x, m.weighted_rms_acceleration_y)[i]
         if kind == "passive":
             assert difference < 1e-12
-            np.testing.assert_allclose(res.seat_acceleration[i], ref.acceleration, rtol=0,
-                                       atol=1e-12 * np.max(np.abs(ref.acceleration)))
+            np.testing.assert_allclose(res.seat_acceleration[i], ref.output_acceleration[0], rtol=0,
+                                       atol=1e-12 * np.max(np.abs(ref.output_acceleration[0])))
         else:
-            fine = simulate(unit, g.mass, record.axis(axis), substeps=8 * s)
-            error = np.max(np.abs(fine.relative_displacement - ref.relative_displacement)) / scale
-            assert difference < 0.1 * error
-        assert a_w == pytest.approx(ref.metrics().weighted_rms_acceleration, rel=1e-5)
+            fine = simulate_structure(structure, record, substeps=8 * s)
+            error = np.max(np.abs(fine.output_travel[0] - travel)) / scale
+            assert difference < 0.2 * error
+        assert a_w == pytest.approx(ref.metrics().outputs["platform"].weighted_rms_acceleration_m_s2, rel=1e-5)
         dampers = [j for j, u in enumerate(g.dampers) if u.axis == axis]
-        np.testing.assert_allclose(res.damper_force[dampers].sum(axis=0), ref.damper_force,
-                                   rtol=0, atol=2e-3 * np.max(np.abs(ref.damper_force)))
+        force = unit_damper_force(ref, structure)
+        np.testing.assert_allclose(res.damper_force[dampers].sum(axis=0), force, rtol=0,
+                                   atol=2e-3 * np.max(np.abs(force)))
 
 
 def pulse_motion(name, amplitude, duration_s, fs, t_pulse=0.25):
@@ -100,8 +132,8 @@ def spectral_peaks(signals, fs, n_peaks):
 
 
 def test_offset_free_vibration_matches_linear_eigenvalues():
-    """Offset mass: rotation couples x and y; the small-amplitude free vibration of the nonlinear
-    model rings at the eigenfrequencies of the 3x3 mass-stiffness system."""
+    """Offset mass: rotation couples x and y; the free vibration rings at the eigenfrequencies
+    of the 3x3 mass-stiffness system written out by hand for the corner springs."""
     g = default_plate_geometry()
     k_x, k_y = 4119.7, 3691.4
     plate = PlateSuspension(Passive(k_x, 0.0), Passive(k_y, 0.0), g)
@@ -111,7 +143,7 @@ def test_offset_free_vibration_matches_linear_eigenvalues():
     ring = res.time > 0.5
     # Coupling: a pulse without moment about the plate centre turns the offset plate.
     assert np.max(np.abs(res.rotation)) > 1e-4
-    assert np.max(np.abs(res.rotation)) < 1e-2  # small amplitude: the linearisation holds
+    assert np.max(np.abs(res.rotation)) < 1e-2  # small amplitude: the yaw linearisation holds
     # Independent truth: M and K written out for the corner springs, eigenvalues by eigh.
     ex, ey = g.com
     a, b = 0.40, 0.35
@@ -169,17 +201,64 @@ def test_mr_dampers_dissipate_over_each_cycle():
         assert np.all(work > 0.0), work
 
 
-def test_batch_is_bit_identical_to_single_runs(record):
-    plate = PlateSuspension(*mr_units())
-    designs = {"k_x": [3005.4, 3500.0], "command_x": [1.08, 0.5], "k_y": [3010.7, 4000.0], "command_y": [3.02, 1.0]}
+def _batch_and_single_runs(record, kind, geometry):
+    plate = PlateSuspension(*UNIT_PAIRS[kind], geometry)
+    level = plate.x.design_variables[1]
+    designs = {"k_x": [3005.4, 3500.0], f"{level}_x": [1.08, 0.5] if kind == "mr" else [1500.0, 600.0],
+               "k_y": [3010.7, 4000.0], f"{level}_y": [3.02, 1.0] if kind == "mr" else [1400.0, 3000.0]}
     batch = simulate_plate_batch(plate, designs, record)
-    for j in range(2):
-        single = simulate_plate(plate.replace(**{k: v[j] for k, v in designs.items()}), record).metrics()
+    singles = [simulate_plate(plate.replace(**{k: v[j] for k, v in designs.items()}), record).metrics()
+               for j in range(2)]
+    return batch, singles
+
+
+@pytest.mark.parametrize("kind", ["mr", "skyhook"])
+def test_a_batch_of_switching_designs_is_their_single_runs(record, kind):
+    """The scheme's parallel batch integrates each design as its single run. On the centred
+    plate (no yaw) the metrics agree to rounding (the weighting and the travel's sum of squares
+    reduce arrays of other shapes)."""
+    batch, singles = _batch_and_single_runs(record, kind, default_plate_geometry().centred())
+    for j, single in enumerate(singles):
         for name in ("weighted_rms_acceleration_x", "weighted_rms_acceleration_y", "rms_relative_displacement_x",
-                     "rms_relative_displacement_y", "rotation_rms"):
-            assert getattr(batch, name)[j] == getattr(single, name)
+                     "rms_relative_displacement_y"):
+            assert getattr(batch, name)[j] == pytest.approx(getattr(single, name), rel=1e-13)
+    # A batch tracks the seat's travel and the elements' deflections, not the yaw.
+    assert np.all(np.isnan(batch.rotation_rms))
     assert batch.total_value[0] == pytest.approx(np.hypot(batch.weighted_rms_acceleration_x[0],
                                                           batch.weighted_rms_acceleration_y[0]))
+
+
+@pytest.mark.parametrize("kind", ["mr", "skyhook", "passive"])
+def test_a_batch_weights_the_seat_acceleration_in_the_cabin_s_axes(record, kind):
+    """On the offset plate the single run resolves the seat acceleration in the plate's axes,
+    turned by the yaw; a batch (no histories) weights the structure's cabin-axis outputs. At a
+    yaw RMS of 0.2-1 mrad the two a_w differ by at most 3e-5 (measured; 1e-4 held); the travel
+    is the same quantity (passive: the exact discretisation against RK4, within 1e-9)."""
+    batch, singles = _batch_and_single_runs(record, kind, default_plate_geometry())
+    for j, single in enumerate(singles):
+        assert 1e-4 < single.rotation_rms < 2e-3
+        for name in ("weighted_rms_acceleration_x", "weighted_rms_acceleration_y"):
+            assert getattr(batch, name)[j] == pytest.approx(getattr(single, name), rel=1e-4)
+        for name in ("rms_relative_displacement_x", "rms_relative_displacement_y"):
+            assert getattr(batch, name)[j] == pytest.approx(getattr(single, name), rel=1e-8)
+
+
+def test_a_batch_of_passive_designs_runs_exactly_discretised(record):
+    """Passive designs are linear: the batch runs them by the exact discretisation (first-order
+    hold, recursive weighting); on the centred plate (no yaw) within the RK4 scheme's and the
+    recursive weighting's error of their single runs (the unit file's bounds: travel 2e-5,
+    a_w 1e-4)."""
+    plate = PlateSuspension(*UNIT_PAIRS["passive"], default_plate_geometry().centred())
+    designs = {"k_x": [3000.0, 4119.7, 6000.0], "c_x": [200.0, 1108.8, 2500.0],
+               "k_y": [6000.0, 3691.4, 3000.0], "c_y": [2500.0, 1169.1, 200.0]}
+    batch = simulate_plate_batch(plate, designs, record)
+    for j in range(3):
+        single = simulate_plate(plate.replace(**{k: v[j] for k, v in designs.items()}), record).metrics()
+        for axis in "xy":
+            assert getattr(batch, f"rms_relative_displacement_{axis}")[j] == pytest.approx(
+                getattr(single, f"rms_relative_displacement_{axis}"), rel=2e-5)
+            assert getattr(batch, f"weighted_rms_acceleration_{axis}")[j] == pytest.approx(
+                getattr(single, f"weighted_rms_acceleration_{axis}"), rel=1e-4)
 
 
 def test_static_equilibrium_of_the_preloaded_plate():
@@ -207,3 +286,5 @@ def test_bad_inputs_are_rejected(record):
         PlateSuspension("passive", Passive(1.0, 1.0))
     with pytest.raises(InputError, match="substeps"):
         simulate_plate(plate, record, substeps=0)
+    with pytest.raises(InputError, match="weighted Wd"):
+        simulate_plate_batch(plate, {"k_x": [3000.0]}, record, weighting="Wk")

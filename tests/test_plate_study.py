@@ -33,8 +33,11 @@ def test_joint_objectives_are_total_value_and_resultant_travel():
     F = problem.evaluate(problem.midpoint[None, :])
     template = problem.evaluate_function.template
     m = simulate_plate(template.replace(**dict(zip(problem.names, problem.midpoint))), record, 2.0, start=1.0).metrics()
-    assert F[0, 0] == pytest.approx(np.hypot(m.weighted_rms_acceleration_x, m.weighted_rms_acceleration_y), rel=1e-14)
-    assert F[0, 1] == pytest.approx(np.hypot(m.rms_relative_displacement_x, m.rms_relative_displacement_y), rel=1e-14)
+    # The passive designs' batch runs by the exact discretisation, its weighting recursive from
+    # rest (on this 2 s window 4.0e-4 from the single run's exact weighting, measured; 1e-6 on
+    # 6 s); the travel is the same quantity to the RK4 scheme's error.
+    assert F[0, 0] == pytest.approx(np.hypot(m.weighted_rms_acceleration_x, m.weighted_rms_acceleration_y), rel=1e-3)
+    assert F[0, 1] == pytest.approx(np.hypot(m.rms_relative_displacement_x, m.rms_relative_displacement_y), rel=1e-9)
 
 
 def _case(suspension, direction, a_w, d, rotation=None):

@@ -188,27 +188,30 @@ def test_a_batch_runs_designs_clear_of_their_stops_exactly(record):
     assert contacts[0] > 0 and contacts[-1] == 0
 
 
-def test_plate_file_is_the_plate_geometry_linearised(record):
-    """The packaged plate.toml: its stiffness matrix is the plate model's sum k g g^T of the
-    default geometry, and its run gives the plate engine's seat metrics (exact rotation) within
-    the schemes' difference (yaw RMS 5e-4 rad: the linearisation itself is of order 1e-7)."""
+def test_plate_file_is_the_plate_structure_of_the_default_geometry():
+    """The packaged plate.toml is what plate_structure builds from the default geometry and the
+    study's Table 1 passive optimum: the same mass matrix, elements (rows, counts, values) and
+    outputs to 1e-12; and its stiffness matrix is the plate model's sum k g g^T."""
     from platform_suspension.models.plate import PlateSuspension, attachment_jacobian, default_plate_geometry
-    from platform_suspension.simulation.plate import simulate_plate
+    from platform_suspension.simulation.plate import plate_structure
 
     g = default_plate_geometry()
+    built = plate_structure(PlateSuspension(Passive(4119.7, 1108.8), Passive(3691.4, 1169.1), g))
+    plate = load_platform("plate")
+    assert (built.coordinates, built.base) == (plate.coordinates, plate.base)
+    np.testing.assert_allclose(built.mass_matrix, plate.mass_matrix, rtol=1e-12, atol=0.0)
+    assert [e.name for e in built.elements] == [e.name for e in plate.elements]
+    for a, b in zip(built.elements, plate.elements):
+        assert (a.kind, a.count, a.model, sorted(a.row), sorted(a.values)) == (
+            b.kind, b.count, b.model, sorted(b.row), sorted(b.values))
+        assert [a.row[k] for k in sorted(a.row)] == pytest.approx([b.row[k] for k in sorted(b.row)], rel=1e-12)
+        numbers = [k for k in a.values if k != "model"]
+        assert [a.values[k] for k in numbers] == pytest.approx([b.values[k] for k in numbers], rel=1e-12)
+    assert [(o.name, o.axis, sorted(o.acceleration)) for o in built.outputs] == [
+        (o.name, o.axis, sorted(o.acceleration)) for o in plate.outputs]
+    for a, b in zip(built.outputs, plate.outputs):
+        assert [a.acceleration[k] for k in sorted(a.acceleration)] == pytest.approx(
+            [b.acceleration[k] for k in sorted(b.acceleration)], rel=1e-12)
     rows = attachment_jacobian(g.springs, g.com)
     k = np.array([4119.7 if s.axis == "x" else 3691.4 for s in g.springs])
-    plate = load_platform("plate")
     assert plate.stiffness_matrix() == pytest.approx((rows.T * k) @ rows, rel=1e-12, abs=1e-9)
-    assert plate.mass_matrix == pytest.approx(np.diag([g.mass, g.mass, g.yaw_inertia]), rel=1e-12)
-    ref = simulate_plate(PlateSuspension(Passive(4119.7, 1108.8), Passive(3691.4, 1169.1)), record, 20.0,
-                         start=10.0).metrics()
-    run = simulate_structure(plate, record, 20.0, start_s=10.0)
-    m = run.metrics()
-    for axis in "xy":
-        assert m.outputs[f"seat_{axis}"].weighted_rms_acceleration_m_s2 == pytest.approx(
-            getattr(ref, f"weighted_rms_acceleration_{axis}"), rel=2e-4)
-        assert m.outputs[f"seat_{axis}"].rms_travel_m == pytest.approx(
-            getattr(ref, f"rms_relative_displacement_{axis}"), rel=2e-4)
-    theta = run.relative_coordinates[2]
-    assert np.sqrt(np.mean(theta ** 2)) == pytest.approx(ref.rotation_rms, rel=1e-3)

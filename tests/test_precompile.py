@@ -21,14 +21,15 @@ def test_every_kernel_module_is_in_a_compile_group():
     kernel_modules = {path.stem for path in SIMULATION.glob("*.py")
                       if re.search(r"^@(laws_kernel|jit)\([A-Za-z_]*signature", path.read_text(), re.M)}
     grouped = {name.rsplit(".", 1)[1] for group in precompile.KERNEL_GROUPS for name in group}
-    assert {"unit_kernels", "plate_kernels"} <= kernel_modules
+    assert {"unit_kernels"} <= kernel_modules
     assert kernel_modules - {"kernels"} <= grouped
 
 
-def test_the_groups_load_on_their_own_without_the_other_platform():
-    # The point of the groups: the unit's process does not compile the plate's kernels.
+def test_the_groups_load_on_their_own_without_the_element_scheme():
+    # The point of the processes: the unit's does not compile the element scheme's kernels (every
+    # platform file's and the plate's), which compile in a process of their own beside it.
     code = ("import sys, " + ", ".join(precompile.KERNEL_GROUPS[0])
-            + "; print('platform_suspension.simulation.plate_kernels' in sys.modules)")
+            + "; print('platform_suspension.simulation.scheme' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"
 
@@ -46,7 +47,7 @@ def test_the_form_for_models_written_outside_the_package_waits_for_its_first_use
             "all(o.code_form.signatures for o in found))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     kernels, compiled, code_forms = out.stdout.split()
-    assert int(kernels) >= 6 and compiled == "0" and code_forms == "True"
+    assert int(kernels) >= 3 and compiled == "0" and code_forms == "True"
 
 
 def test_a_failing_group_is_reported_by_name():

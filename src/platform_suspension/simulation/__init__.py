@@ -2,9 +2,10 @@
 
 :func:`simulate` (one design, full histories), :func:`simulate_batch` (many candidates in
 parallel, metrics only), :func:`stroke_response` (a damper driven through an imposed
-stroke). ``integrator`` is the one compiled scheme every platform runs on (``unit_kernels``:
-the 1-DOF unit, ``plate_kernels``: the 3-DOF plate), ``laws`` how it calls the damper models,
-``reference`` an independent SciPy implementation for tests and benchmarks.
+stroke). ``integrator`` is the compiled scheme of the 1-DOF unit (``unit_kernels``), ``laws``
+how it calls the damper models, ``reference`` an independent SciPy implementation for tests
+and benchmarks. Platforms as data (``structure``: a platform file, the 3-DOF plate of
+``plate``) run on the element scheme (``scheme``, ``structure_run``, ``linear``).
 
 The engine and its compiled kernels load on first use of its names, so that a process can
 load one platform's kernels alone (:mod:`.precompile` compiles the platforms in parallel).

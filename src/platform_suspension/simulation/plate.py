@@ -1,171 +1,214 @@
-"""Simulation of the 3-DOF plate platform: one run and a batch of candidates (the drivers).
-
-The plate's mechanics as a platform of the one integrator are in :mod:`.plate_kernels`, the
-results in :mod:`.plate_results`.
+"""The 3-DOF plate on the element scheme: its structure, one run and a batch of candidates.
 
 The plate (:mod:`~platform_suspension.models.plate`) is a planar rigid body with the
-generalised coordinates ``q = (x_c, y_c, theta)``: centre-of-mass displacement in the cabin's
-x and y directions [m] and yaw [rad]. In these coordinates the mass matrix is exactly
-``diag(m, m, J_c)``, so the equations of motion (Newton-Euler) are
+generalised coordinates ``q = (x_c, y_c, theta)``: the centre of mass's displacement in the
+cabin's x and y directions [m] and the yaw [rad], with the mass matrix ``diag(m, m, J_c)``.
+:func:`plate_structure` writes any geometry and design as a
+:class:`~platform_suspension.simulation.structure.Structure`, which the element scheme
+integrates (:func:`~platform_suspension.simulation.structure_run.simulate_structure`; a batch
+of all-linear designs by its exact discretisation).
 
-    m x_c'' = sum_i F_i a_ix,   m y_c'' = sum_i F_i a_iy,   J_c theta'' = sum_i F_i l_i(theta),
+*Kinematics, linearised in the yaw.* A unit (spring or damper) joins the attachment point
+``p`` of the plate to the cabin floor and acts along the fixed cabin axis x or y; with
+``d = p - e`` the point relative to the centre of mass e, the point moves by
+``r_c + theta J d`` (``J d = (-d_y, d_x)``), so a unit along x deflects by
+``x_c - d_y theta - u`` and one along y by ``y_c + d_x theta - v``
+(:func:`~platform_suspension.models.plate.attachment_jacobian`), u and v the floor's
+displacement. The exact rotation ``R(theta) - 1`` differs from ``theta J`` by terms of order
+theta^2: at the study's yaw (RMS 5e-4 rad on the embedded record) of relative size 1e-7. The
+independent SciPy reference (:mod:`.reference_plate`) keeps the exact rotation.
 
-where unit i (a spring or a damper acting along the fixed cabin axis ``a_i``) pulls with
-``F_i = -f_i`` and ``l_i = d delta_i / d theta`` is its lever arm: for ``d_i`` the attachment
-point relative to the centre of mass and ``R d_i = (c d_x - s d_y, s d_x + c d_y)`` its
-rotated position, an x unit has ``delta = x_c + (R d)_x - d_x - u`` and ``l = -(R d)_y``, a y
-unit ``delta = y_c + (R d)_y - d_y - v`` and ``l = (R d)_x``. The kinematics keep the full
-rotation R(theta) (no small-angle approximation). A spring's force is ``f = k_i delta_i``; a
-damper's is the force of its model (its :class:`~platform_suspension.models.DamperModel`, the
-same laws as the 1-DOF units) with its own relative displacement ``delta_i``, relative
-velocity ``delta_i'`` and absolute velocity ``a_i . (r_c' + theta' J R d_i)`` of its
-attachment point, which its local skyhook law uses (Eq. 5-7 per damper).
+*Sharing.* The attachments of one direction together are the 1-DOF unit of the two-unit
+platform (:func:`~platform_suspension.models.plate.attachment_shares`): each of the N springs
+of a direction has stiffness ``4k / N`` and each of its N dampers carries ``n_unit / N`` of the
+unit's damper (its damping c or c_sky, or, for an MR damper or a model written outside the
+package, its force through ``force_scale``; an MR damper's internal states do not depend on
+its force size, so this is the unit's damper force times the share). Attachments of one kind
+on the same row (the same axis and lever arm) are one element with a count. Every damper's
+on-off law measures the absolute velocity of its own attachment point along its axis (the
+element's default velocity row: its row's coordinate part), so the dampers of one direction
+switch each on its own point's motion (Eq. 5-7 per damper).
 
-The scheme is the one integrator's (:mod:`~platform_suspension.simulation.integrator`), the
-same code that integrates the 1-DOF units: Hermite-interpolated base motion; S sub-steps per
-sample interval; classical RK4 on the mechanical state and the Bouc-Wen internal displacements;
-the stiff hysteretic variables by the models' ``z_mid`` and ``z_end`` laws; each damper's
-switching law evaluated at the start of a sub-step from its own point's motion and held, and
-where a damper's law differs at the end of the sub-step the sub-step is redone with each such
-damper switching at its own crossing; optional command delay (a delayed law keeps the fraction
-of the sub-step at which it switched) and first-order lag. The springs' resultant is computed
-from the layout's spring moments (exact for any layout; the cost does not grow with the
-springs). With the centre of mass at the centre of a symmetric layout the moments cancel
-exactly, theta stays 0 and each direction reproduces the 1-DOF unit (to rounding for passive
-units; for switching laws to far better than the integration error, the plate's sub-steps being
-also split where the other direction switches).
-
-*Initial state.* The static equilibrium at rest relative to the base, solved by Newton's
-method on the full nonlinear statics (the Bouc-Wen accumulator preloads ``k1 x0`` are constant
-forces that shift, and with an offset centre of mass may turn, the plate); displacements and
-rotation are reported about it.
-
-*Evaluation point.* The seat reference point ``s``: its displacement relative to the cabin
-floor in cabin axes, ``r_c + (R - 1) d_s - w``, and its absolute acceleration as the mean over
-the sample interval centred on each sample, ``(v_s(t_k + T/2) - v_s(t_k - T/2)) / T`` with
-``v_s = r_c' + theta' J R d_s`` (as the 1-DOF units: what an anti-aliased accelerometer
-samples), resolved in the plate's (the seated operator's) axes, which turn with the plate by
-theta.
+*Outputs.* The structure's: the seat reference point ``s``'s absolute acceleration in the
+cabin's x and y (Wd), the mean over the sample interval centred on each sample, and its travel
+relative to the cabin floor about the static equilibrium. :func:`simulate_plate` resolves the
+acceleration in the plate's (the seated operator's) axes, turned by the yaw at each sample, as
+the exact-rotation reference does; a batch, which has no histories, weights the cabin-axis
+outputs. The two differ by the yaw times the acceleration across: a product of small motions,
+yet of the order of theta_rms a / a_w in a_w (measured: 1.5e-3 at a yaw RMS of 2.4 mrad; within
+3e-5 at the study's optima, whose yaw RMS is 0.1-0.5 mrad).
 
 References
 ----------
 .. [1] The study, Eq. 1-26 (unit models), SPEC 7 (the 3-DOF variant).
-.. [2] Hairer E., Norsett S.P., Wanner G. (1993). Solving Ordinary Differential Equations I,
-   2nd ed., Springer (Runge-Kutta methods).
 """
 
 from __future__ import annotations
 
+import dataclasses
 import warnings
 from dataclasses import dataclass
 from typing import Mapping
 
 import numpy as np
 
-from ..errors import InputError, SimulationError
-from ..models.plate import PLATE_AXES, PlateSuspension, attachment_jacobian, attachment_shares
-from ..models.suspensions import SPRINGS_PER_UNIT, CommandRangeWarning
-from . import kernels
-from .compiled_cache import call_kernel
-from .engine import damper_model_of, default_substeps, diverged_message, kernel_model
-from .plate_kernels import M_SIZE, integrate_plate, integrate_plate_batch, static_equilibrium
-from .plate_layout import (
-    D_K, D_LEVEL, D_SIZE, OUT_ALPHA, OUT_COM_X, OUT_COM_Y, OUT_FIXED, OUT_OMEGA, OUT_SEAT_ACC_X, OUT_SEAT_ACC_Y,
-    OUT_SEAT_X, OUT_SEAT_Y, OUT_THETA, P_ABSOLUTE_VELOCITY, P_COMMAND, P_DEFLECTION, P_FORCE,
-    P_RELATIVE_VELOCITY, P_ROWS, S_SIZE, S_THETA, S_X, S_Y,
+from ..errors import InputError
+from ..models import SUSPENSION_TYPES, DamperSuspension, Passive, Skyhook
+from ..models.plate import (
+    PLATE_AXES, Attachment, PlateSuspension, attachment_jacobian, attachment_shares, plate_mass_matrix,
 )
+from ..models.suspensions import SPRINGS_PER_UNIT, CommandRangeWarning, command_range_notices_silenced
 from .plate_results import PlateMetrics, PlateResult, SeatMotion
+from .structure import Element, Output, Structure
 
-__all__ = ["PlateMetrics", "PlateResult", "SeatMotion", "plate_substeps", "simulate_plate", "simulate_plate_batch"]
+__all__ = ["PLATE_COORDINATES", "PlateMetrics", "PlateResult", "SeatMotion", "plate_record", "plate_structure",
+           "plate_substeps", "simulate_plate", "simulate_plate_batch"]
 
-# --------------------------------------------------------------------------- drivers
+#: The plate's generalised coordinates: the centre of mass's x and y [m], the yaw [rad].
+PLATE_COORDINATES = ("x_c", "y_c", "theta")
+#: Names of the seat point's outputs, x then y.
+SEAT_OUTPUTS = ("seat_x", "seat_y")
+#: The run's extra output row: the yaw's angular acceleration theta'' [rad/s^2] (as the outputs,
+#: the mean over the interval centred on each sample; its axis's weighting is never applied).
+_YAW_OUTPUT = Output("yaw", {"theta": 1.0}, "z")
+#: The side an attachment lies on, by the axis it acts along and the sign of its other
+#: coordinate in the plate frame (x forward, y to the operator's left).
+_SIDES = {"x": ("right", "centre", "left"), "y": ("rear", "centre", "front")}
+#: The model name of each built-in suspension class.
+_MODEL_NAMES = {cls: name for name, cls in SUSPENSION_TYPES.items()}
+
+
+# --------------------------------------------------------------------------- the structure
 
 @dataclass(frozen=True)
-class _Layout:
-    """The plate's geometry and one suspension template packed for the kernels."""
+class _Group:
+    """Attachments of one kind on one row: one element of the structure.
 
-    models: tuple
-    flags: np.ndarray
-    params: tuple
-    mass: float
-    inertia: float
-    sp_axis: np.ndarray
-    sp_d: np.ndarray
-    sp_share: np.ndarray
-    spring_moments: np.ndarray
-    dm_axis: np.ndarray
-    dm_d: np.ndarray
-    dm_share: np.ndarray
-    seat_d: np.ndarray
-    delay: tuple[float, float]
-    lag: np.ndarray
+    Attributes
+    ----------
+    name : str
+        The element's name, e.g. ``springs_x_left`` (plural where its count is above 1).
+    kind : {"spring", "damper"}
+    axis : str
+        The cabin axis its units act along.
+    lever : float
+        Its row's yaw coefficient, d delta / d theta [m].
+    count : int
+        Its attachments.
+    share : float
+        The share of its direction's 1-DOF element each attachment carries [-].
+    """
+
+    name: str
+    kind: str
+    axis: str
+    lever: float
+    count: int
+    share: float
+
+    def row(self) -> dict[str, float]:
+        """The relative coordinate, e.g. ``x_c + lever theta - x``."""
+        return {f"{self.axis}_c": 1.0, "theta": self.lever, self.axis: -1.0}
 
 
-def layout_of(suspension: PlateSuspension) -> _Layout:
+def _groups(kind: str, attachments, com, shares) -> tuple[tuple[_Group, ...], tuple[int, ...]]:
+    """The elements of one kind's attachments, in the order they first appear, and each
+    attachment's element index."""
+    rows = attachment_jacobian(attachments, com)
+    keys, counts, first = [], [], []
+    member = []
+    for i, (u, g) in enumerate(zip(attachments, rows)):
+        key = (u.axis, float(g[2]))
+        if key not in keys:
+            keys.append(key)
+            counts.append(0)
+            first.append(i)
+        j = keys.index(key)
+        counts[j] += 1
+        member.append(j)
+    groups, taken = [], {}
+    for (axis, lever), count, i in zip(keys, counts, first):
+        across = attachments[i].point[1 if axis == "x" else 0]
+        side = _SIDES[axis][int(np.sign(across)) + 1]
+        seen = taken.get((axis, side), 0) + 1
+        taken[(axis, side)] = seen
+        word = kind if count == 1 else f"{kind}s"
+        name = f"{word}_{axis}_{side}" + (f"_{seen}" if seen > 1 else "")
+        groups.append(_Group(name, kind, axis, lever, count, float(shares[i])))
+    return tuple(groups), tuple(member)
+
+
+def _layout(suspension: PlateSuspension):
+    """The spring and damper elements of a design's geometry, and each damper's element index."""
     if not isinstance(suspension, PlateSuspension):
-        raise InputError(
-            f"suspension must be a PlateSuspension, got {type(suspension).__name__}; "
-            "build one with PlateSuspension(x=..., y=...)"
-        )
+        raise InputError(f"suspension must be a PlateSuspension, got {type(suspension).__name__}; "
+                         "build one with PlateSuspension(x=..., y=...)")
     g = suspension.geometry
-    units = [getattr(suspension, axis) for axis in PLATE_AXES]
-    described = [kernel_model(u) for u in units]
-    # Per axis: the damper's laws, its flags, and its parameter vector (one length for all
-    # models), indexed by the axis in the kernels. Both axes in one form: built-in codes when
-    # both are the package's models, else function values.
-    models = tuple(d[0] for d in described)
-    if not all(isinstance(m, int) for m in models):
-        models = tuple(damper_model_of(u).laws for u in units)
-    flags = np.array([[d[1], d[2]] for d in described], dtype=np.bool_)
-    params = tuple(tuple(float(v) for v in d[3]) for d in described)
-    com = np.array(g.com)
-
-    def pack(attachments):
-        axis = np.array([0 if u.axis == "x" else 1 for u in attachments], dtype=np.int64)
-        d = np.ascontiguousarray(np.array([u.point for u in attachments], dtype=float).reshape(-1, 2) - com)
-        return axis, d
-
-    sp_axis, sp_d = pack(g.springs)
-    dm_axis, dm_d = pack(g.dampers)
-    sp_share = attachment_shares(g.springs, SPRINGS_PER_UNIT)
-    moments = np.zeros((2, M_SIZE))
-    for a in range(2):
-        sel = sp_axis == a
-        w, dx, dy = sp_share[sel], sp_d[sel, 0], sp_d[sel, 1]
-        moments[a] = [w.sum(), (w * dx).sum(), (w * dy).sum(), (w * dx * dx).sum(), (w * dy * dy).sum(),
-                      (w * dx * dy).sum()]
-    return _Layout(
-        models, flags, params, g.mass, g.yaw_inertia, sp_axis, sp_d, sp_share, moments, dm_axis, dm_d,
-        suspension.damper_shares(), np.array(g.seat_point) - com,
-        tuple(float(getattr(u, "delay", 0.0)) for u in units),
-        np.array([float(getattr(u, "lag", 0.0)) for u in units]),
-    )
+    springs, _ = _groups("spring", g.springs, g.com, attachment_shares(g.springs, SPRINGS_PER_UNIT))
+    dampers, member = _groups("damper", g.dampers, g.com, suspension.damper_shares())
+    return springs, dampers, member
 
 
-def equilibrium(layout: _Layout, design: np.ndarray) -> np.ndarray:
-    """Static equilibrium ``(x_c - u, y_c - v, theta)`` of a packed design [m, m, rad]."""
-    return call_kernel(static_equilibrium, layout.models, design, layout.mass, layout.inertia, layout.params,
-                              layout.spring_moments, layout.dm_axis, layout.dm_d, layout.dm_share)
+def _damper_values(unit, share: float) -> dict:
+    """A plate damper's element values: its direction's unit design carrying `share` of it."""
+    if isinstance(unit, DamperSuspension):
+        values = {"model": unit.model, "parameters": unit.parameters, "level": unit.level, "force_scale": share}
+    elif isinstance(unit, (Passive, Skyhook)):
+        values = {"model": _MODEL_NAMES[type(unit)], unit.level_variable: share * unit.level}
+    else:
+        values = {"model": _MODEL_NAMES[type(unit)], "command": unit.command, "parameter_set": unit.parameter_set,
+                  "force_scale": share * unit.scale}
+    if getattr(unit, "command_lag", None) is not None:
+        values["command_lag"] = unit.command_lag
+    if unit.delay > 0.0:
+        values["delay"] = unit.delay
+    return values
 
 
-def design_row(suspension: PlateSuspension) -> np.ndarray:
-    row = np.empty(D_SIZE)
-    for a, axis in enumerate(PLATE_AXES):
-        unit = getattr(suspension, axis)
-        row[2 * a + D_K] = unit.k
-        row[2 * a + D_LEVEL] = unit.level
-    return row
+def plate_structure(suspension: PlateSuspension) -> Structure:
+    """The plate of a design as a platform of the element scheme (module docstring).
+
+    Parameters
+    ----------
+    suspension : PlateSuspension
+        The unit designs in x and y (:class:`Passive`, :class:`Skyhook`, :class:`MRBoucWen`,
+        :class:`MRLuGre`, :class:`DamperSuspension`) and the geometry.
+
+    Returns
+    -------
+    Structure
+        Coordinates :data:`PLATE_COORDINATES`, the mass matrix ``diag(m, m, J_c)`` [kg, kg,
+        kg m^2], base axes x and y; per direction its springs (``k`` = 4k / N [N/m] each) and
+        dampers (the unit's damper times its share) as elements on rows linearised in the yaw,
+        those on one row one element with a count (the default geometry: ``springs_x_left``,
+        ``springs_x_right``, ``springs_y_front``, ``springs_y_rear``, ``damper_x_left``, ...);
+        outputs ``seat_x`` and ``seat_y``, the seat point's absolute acceleration (Wd).
+
+    Raises
+    ------
+    InputError
+        `suspension` is not a PlateSuspension.
+    """
+    springs, dampers, _ = _layout(suspension)
+    g = suspension.geometry
+    elements = [Element(s.name, "spring", s.row(), {"k": s.share * getattr(suspension, s.axis).k}, s.count)
+                for s in springs]
+    with command_range_notices_silenced():  # the unit's own construction has warned of its command
+        elements += [Element(d.name, "damper", d.row(), _damper_values(getattr(suspension, d.axis), d.share), d.count)
+                     for d in dampers]
+        seat = attachment_jacobian([Attachment(axis, g.seat_point) for axis in PLATE_AXES], g.com)
+        outputs = [Output(name, dict(zip(PLATE_COORDINATES, row)), axis)
+                   for name, axis, row in zip(SEAT_OUTPUTS, PLATE_AXES, seat)]
+        return Structure("plate", PLATE_COORDINATES, plate_mass_matrix(g), tuple(PLATE_AXES), tuple(elements),
+                         tuple(outputs), title=f"3-DOF plate (x, y, yaw), {g.name}, linearised in the yaw",
+                         citation=f"Geometry {g.status} ({g.source or g.name}); model form SPEC 7")
 
 
 def plate_substeps(suspension: PlateSuspension, fs: float) -> int:
-    """Integration sub-steps per sample interval used when none are given.
-
-    The larger of the two directions' :func:`~platform_suspension.simulation.default_substeps`,
-    each with the mass its dampers actually move: the plate's dampers of one direction act on
-    the translation and on the yaw, and the fastest mode they drive has the rate of a 1-DOF
-    unit of mass ``n_unit / lambda_max``, with ``lambda_max`` the largest eigenvalue of
-    ``M^-1 sum_i share_i g_i g_i^T`` over that direction's dampers. Independent of the design
-    variables, like the 1-DOF rule.
+    """Integration sub-steps per sample interval used when none are given: the element
+    scheme's rule for the design's structure
+    (:func:`~platform_suspension.simulation.structure_run.default_substeps`; its MR dampers'
+    fastest rates and the design's fastest natural frequency and damping rate).
 
     Parameters
     ----------
@@ -177,32 +220,54 @@ def plate_substeps(suspension: PlateSuspension, fs: float) -> int:
     -------
     int
     """
-    g = suspension.geometry
-    shares = suspension.damper_shares()
-    rows = attachment_jacobian(g.dampers, g.com)
-    m_inv_sqrt = 1.0 / np.sqrt([g.mass, g.mass, g.yaw_inertia])
-    n = 1
-    for axis in PLATE_AXES:
-        unit = getattr(suspension, axis)
-        sel = np.array([u.axis == axis for u in g.dampers])
-        gs = rows[sel] * m_inv_sqrt
-        lam = float(np.linalg.eigvalsh(gs.T @ (shares[sel][:, None] * gs))[-1])
-        n = max(n, default_substeps(unit, getattr(unit, "n_dampers", 1) / lam, fs))
-    return n
+    from .structure_run import default_substeps
+
+    return default_substeps(plate_structure(suspension), float(fs))
 
 
-def _check_substeps(substeps, suspension, fs) -> int:
-    if substeps is None:
-        return plate_substeps(suspension, fs)
-    if isinstance(substeps, bool) or not isinstance(substeps, (int, np.integer)) or substeps < 1:
-        raise InputError(f"substeps must be a whole number >= 1, got {substeps!r}")
-    return int(substeps)
+# --------------------------------------------------------------------------- the base
+
+@dataclass(frozen=True, eq=False)
+class _GivenMotions:
+    """A pair of axis motions given as the base, read as a record's x and y axes."""
+
+    motions: Mapping
+    fs: float
+    name: str = "the given x and y motions"
+
+    @property
+    def axes(self) -> tuple[str, ...]:
+        return tuple(self.motions)
+
+    def axis(self, name: str, highpass_hz: float | None = None):
+        return self.motions[name]
 
 
-def base_motion(base, start, duration):
-    """Window the x and y cabin motion; returns (base array (4, n), fs, t0)."""
+def plate_record(base, start=0.0, duration=None):
+    """The base of a plate run, checked: a record with x and y axes and the window's start.
+
+    Parameters
+    ----------
+    base : Record or (AxisMotion, AxisMotion)
+        Cabin floor motion: a record with x and y axes, or its two axis motions.
+    start, duration : float
+        The window [s] (`duration` None: the rest of the record).
+
+    Returns
+    -------
+    record : Record or a record of the two given motions
+        What :func:`~.structure_run.simulate_structure` reads.
+    windows : tuple of two AxisMotion
+        The x and y motions over the window.
+    t0 : float
+        The window's first sample time [s].
+    """
     if hasattr(base, "axis") and hasattr(base, "accelerations"):
-        motions = (base.axis("x"), base.axis("y"))
+        missing = [a for a in PLATE_AXES if a not in base.axes]
+        if missing:
+            raise InputError(f"base must be a record with x and y axes; {base.name!r} has no {missing[0]} axis; "
+                             "pass e.g. excitation.excavator_cabin()")
+        record = base
     else:
         try:
             motions = tuple(base)
@@ -213,32 +278,49 @@ def base_motion(base, start, duration):
                 f"base must be a record with x and y axes or a pair (x motion, y motion), got {type(base).__name__}; "
                 "pass e.g. excitation.excavator_cabin() or (record.axis('x'), record.axis('y'))"
             )
-    fs = float(motions[0].fs)
-    if float(motions[1].fs) != fs or motions[0].n_samples != motions[1].n_samples:
-        raise InputError("the x and y motions must share one sampling rate and length; take both from one record")
+        if float(motions[1].fs) != float(motions[0].fs) or motions[0].n_samples != motions[1].n_samples:
+            raise InputError("the x and y motions must share one sampling rate and length; take both from one record")
+        record = _GivenMotions(dict(zip(PLATE_AXES, motions)), float(motions[0].fs))
     try:
         start = float(start)
         duration = None if duration is None else float(duration)
     except (TypeError, ValueError):
         raise InputError(f"start and duration must be numbers of seconds, got {start!r}, {duration!r}") from None
-    windows = [m.window(start, duration) for m in motions]
-    arr = np.ascontiguousarray(np.stack([windows[0].displacement, windows[0].velocity,
-                                         windows[1].displacement, windows[1].velocity]), dtype=float)
-    if arr.shape[1] < 2:
-        raise InputError(f"the simulated window has {arr.shape[1]} sample(s); give a duration of at least 2 samples")
-    return arr, fs, round(start * fs) / fs
+    windows = tuple(record.axis(a).window(start, duration) for a in PLATE_AXES)
+    if windows[0].n_samples < 2:
+        raise InputError(f"the simulated window has {windows[0].n_samples} sample(s); give a duration of at least "
+                         "2 samples")
+    fs = float(record.fs)
+    return record, windows, round(start * fs) / fs
 
 
-def _delay_steps(layout: _Layout, fs: float, substeps: int) -> np.ndarray:
-    # Applied in whole sub-steps, as for the 1-DOF units.
-    return np.array([int(round(d * fs * substeps)) for d in layout.delay], dtype=np.int64)
+def _frozen(a) -> np.ndarray:
+    a = np.ascontiguousarray(a, dtype=float)
+    a.setflags(write=False)
+    return a
 
+
+def _static_equilibrium(structure: Structure, substeps: int, fs: float) -> np.ndarray:
+    """The relative coordinates the scheme starts from: its own statics (element_laws.equilibrium,
+    a Bouc-Wen accumulator's preload shifts them) [m, m, rad]."""
+    from . import element_laws as el
+    from .scheme import run_kernel
+    from .structure_run import structure_arrays
+
+    a = structure_arrays(structure, 1.0 / (fs * substeps))
+    _, off = run_kernel(el.prepared_coefficients, (a.EI, a.ER, a.P), a.laws)
+    return run_kernel(el.equilibrium, (a.AK, a.F, a.G, a.EI, a.ER, a.P, off), a.laws)
+
+
+# --------------------------------------------------------------------------- one run
 
 def simulate_plate(suspension: PlateSuspension, base, duration=None, *, start=0.0, substeps=None) -> PlateResult:
     """Simulate the 3-DOF plate on the x and y motion of a cabin record.
 
-    Integrates the planar rigid-body equations (module docstring) with the unit models of the
-    study (Eq. 1-26) at every spring and damper, from the static equilibrium.
+    Runs :func:`plate_structure` on the element scheme, driven by the floor's acceleration,
+    from the static equilibrium at rest relative to the floor, and returns the plate's
+    histories: the run's coordinates relative to the floor plus the floor's motion, the seat
+    acceleration resolved in the plate's axes.
 
     Parameters
     ----------
@@ -269,50 +351,61 @@ def simulate_plate(suspension: PlateSuspension, base, duration=None, *, start=0.
     ----------
     .. [1] The study, Eq. 1-26, SPEC 7.
     """
-    layout = layout_of(suspension)
-    arr, fs, t0 = base_motion(base, start, duration)
-    substeps = _check_substeps(substeps, suspension, fs)
-    n = arr.shape[1]
-    nd = layout.dm_axis.size
-    hist = np.empty((OUT_FIXED + P_ROWS * nd, n))
-    acc = np.empty((2, n))
-    sums = np.empty(S_SIZE)
-    design = design_row(suspension)
-    status, index = call_kernel(
-        integrate_plate,
-        layout.models, layout.flags, design, layout.mass, layout.inertia, layout.params, layout.spring_moments,
-        layout.dm_axis, layout.dm_d, layout.dm_share, layout.seat_d, arr, fs, substeps,
-        _delay_steps(layout, fs, substeps), layout.lag, True, hist, acc, sums,
-    )
-    if status != kernels.STATUS_OK:
-        raise SimulationError(diverged_message(suspension.label(), t0 + index / fs, substeps))
-    eq = equilibrium(layout, design)
-    hist.setflags(write=False)
-    per_damper = hist[OUT_FIXED:].reshape(nd, P_ROWS, n)
-    base_disp = arr[[0, 2]]
-    for a in (base_disp, eq):
-        a.setflags(write=False)
-    time = t0 + np.arange(n) / fs
-    time.setflags(write=False)
+    from .structure_run import base_motion, simulate_structure
+
+    structure = plate_structure(suspension)
+    record, windows, t0 = plate_record(base, start, duration)
+    with command_range_notices_silenced():  # the unit's own construction has warned of its command
+        with_yaw = dataclasses.replace(structure, outputs=structure.outputs + (_YAW_OUTPUT,))
+        run = simulate_structure(with_yaw, record, duration, start_s=start, substeps=substeps)
+        eq = _static_equilibrium(structure, run.substeps, run.fs)
+    _, vel0, fs = base_motion(structure, record, start, duration)
+    # The floor's velocity as the scheme's damper laws read it: the exact integral of the
+    # acceleration's first-order hold from the window's first velocity.
+    acc = run.base_acceleration
+    steps = np.cumsum(0.5 / fs * (acc[:, 1:] + acc[:, :-1]), axis=1)
+    base_velocity = vel0[:, np.newaxis] + np.hstack([np.zeros((acc.shape[0], 1)), steps])
+    base_displacement = np.array([w.displacement for w in windows])
+    r, rd = run.relative_coordinates, run.relative_velocities
+    # The seat acceleration resolved in the plate's axes, turned by the yaw at the sample.
+    theta = r[2] + eq[2]
+    cos, sin = np.cos(theta), np.sin(theta)
+    a_x, a_y = run.output_acceleration[0], run.output_acceleration[1]
+    seat_acceleration = np.array([cos * a_x + sin * a_y, -sin * a_x + cos * a_y])
+    _, dampers, member = _layout(suspension)
+    names = run.scheme_elements
+    force, deflection, relative, absolute, command = [], [], [], [], []
+    for i in member:
+        group = dampers[i]
+        e = structure.element(group.name)
+        g = structure.coordinate_row(e.row)
+        v = g @ rd
+        relative.append(v)
+        absolute.append(v + (g @ structure.rigid_motion) @ base_velocity)
+        deflection.append(run.deflection(group.name))
+        if e.linear:
+            force.append(e.values["c"] * v)
+            command.append(np.zeros_like(v))
+        else:
+            force.append(run.force(group.name) / group.count)
+            command.append(run.element_command[names.index(group.name)])
+    time = t0 + np.arange(r.shape[1]) / fs
     return PlateResult(
-        time=time,
-        seat_relative_displacement=hist[[OUT_SEAT_X, OUT_SEAT_Y]],
-        seat_acceleration=hist[[OUT_SEAT_ACC_X, OUT_SEAT_ACC_Y]],
-        rotation=hist[OUT_THETA], yaw_rate=hist[OUT_OMEGA], yaw_acceleration=hist[OUT_ALPHA],
-        com_displacement=hist[[OUT_COM_X, OUT_COM_Y]],
-        damper_force=per_damper[:, P_FORCE], damper_deflection=per_damper[:, P_DEFLECTION],
-        damper_relative_velocity=per_damper[:, P_RELATIVE_VELOCITY],
-        damper_absolute_velocity=per_damper[:, P_ABSOLUTE_VELOCITY],
-        damper_command=per_damper[:, P_COMMAND],
-        base_displacement=base_disp, fs=fs, suspension=suspension, static_equilibrium=eq, substeps=substeps,
+        time=_frozen(time), seat_relative_displacement=_frozen(run.output_travel[:2]),
+        seat_acceleration=_frozen(seat_acceleration), rotation=_frozen(r[2]), yaw_rate=_frozen(rd[2]),
+        yaw_acceleration=_frozen(run.output_acceleration[2]),
+        com_displacement=_frozen(base_displacement - base_displacement[:, :1] + r[:2]),
+        damper_force=_frozen(force), damper_deflection=_frozen(deflection),
+        damper_relative_velocity=_frozen(relative), damper_absolute_velocity=_frozen(absolute),
+        damper_command=_frozen(command), base_displacement=_frozen(base_displacement), fs=fs, suspension=suspension,
+        static_equilibrium=_frozen(eq), substeps=run.substeps,
     )
 
 
-#: Rows of candidates a batch integrates at a time (their accelerations stay below ~16 MB).
-_BLOCK_BYTES = 16e6
+# --------------------------------------------------------------------------- a batch
 
-
-def _candidate_rows(suspension: PlateSuspension, designs: Mapping) -> np.ndarray:
+def _candidate_columns(suspension: PlateSuspension, designs: Mapping) -> dict[str, np.ndarray]:
+    """The design variables' values per candidate, checked (names, shapes, physical values)."""
     allowed = suspension.design_variables
     if not isinstance(designs, Mapping) or not designs:
         raise InputError(f"designs must map design variable names to arrays, e.g. {{'{allowed[0]}': [...]}}")
@@ -331,35 +424,49 @@ def _candidate_rows(suspension: PlateSuspension, designs: Mapping) -> np.ndarray
             raise InputError(f"candidate {int(np.flatnonzero(~np.isfinite(arr))[0])}: {name} is not finite; give finite values")
         n = arr.size
         columns[name] = arr
-    rows = np.tile(design_row(suspension), (n, 1))
     for name, arr in columns.items():
-        base_name, axis = name.rsplit("_", 1)
-        a = 0 if axis == "x" else 1
-        rows[:, 2 * a + (D_K if base_name == "k" else D_LEVEL)] = arr
-    for a, axis in enumerate(PLATE_AXES):
+        variable, axis = name.rsplit("_", 1)
         unit = getattr(suspension, axis)
-        k, level = rows[:, 2 * a + D_K], rows[:, 2 * a + D_LEVEL]
-        level_name = f"{unit.design_variables[1]}_{axis}"
-        if np.any(k <= 0):
-            bad = int(np.flatnonzero(k <= 0)[0])
-            raise InputError(f"candidate {bad}: k_{axis} = {k[bad]:g} N/m must be > 0; give positive stiffnesses")
-        if np.any(level < 0):
-            bad = int(np.flatnonzero(level < 0)[0])
-            raise InputError(f"candidate {bad}: {level_name} = {level[bad]:g} must be >= 0; give zero or positive values")
+        if variable == "k":
+            if np.any(arr <= 0):
+                bad = int(np.flatnonzero(arr <= 0)[0])
+                raise InputError(f"candidate {bad}: k_{axis} = {arr[bad]:g} N/m must be > 0; give positive stiffnesses")
+            continue
+        if np.any(arr < 0):
+            bad = int(np.flatnonzero(arr < 0)[0])
+            raise InputError(f"candidate {bad}: {name} = {arr[bad]:g} must be >= 0; give zero or positive values")
         if hasattr(unit, "parameter_set"):
             lo, hi = unit.parameter_set.command_range
-            if np.any(level > hi):
+            if np.any(arr > hi):
                 warnings.warn(
-                    f"{int(np.sum(level > hi))} of {n} candidates command the {axis} dampers above the range "
+                    f"{int(np.sum(arr > hi))} of {n} candidates command the {axis} dampers above the range "
                     f"{lo:g}-{hi:g} {unit.command_unit} of parameter set {unit.parameter_set.name!r}; the model extrapolates",
                     CommandRangeWarning, stacklevel=3,
                 )
-    return rows
+    return columns
+
+
+def _element_columns(suspension: PlateSuspension, columns: Mapping[str, np.ndarray]) -> dict[str, np.ndarray]:
+    """The structure's element values of the candidates (``"element.value"``), by the sharing rule."""
+    springs, dampers, _ = _layout(suspension)
+    out = {}
+    for name, arr in columns.items():
+        variable, axis = name.rsplit("_", 1)
+        unit = getattr(suspension, axis)
+        if variable == "k":
+            out.update({f"{s.name}.k": s.share * arr for s in springs if s.axis == axis})
+            continue
+        # A damping coefficient is shared; an MR command or a model's level is each damper's own
+        # (its share is in its force_scale).
+        scaled = isinstance(unit, (Passive, Skyhook))
+        out.update({f"{d.name}.{unit.level_variable}": d.share * arr if scaled else arr
+                    for d in dampers if d.axis == axis})
+    return out
 
 
 def simulate_plate_batch(suspension: PlateSuspension, designs, base, duration=None, *, start=0.0,
                          substeps=None, weighting="Wd") -> PlateMetrics:
-    """Metrics at the seat of many candidate designs of one plate suspension, in parallel.
+    """Metrics at the seat of many candidate designs of one plate suspension.
 
     Parameters
     ----------
@@ -376,57 +483,43 @@ def simulate_plate_batch(suspension: PlateSuspension, designs, base, duration=No
     start : float, default 0
         Start time within the record [s].
     substeps : int, optional
-        Sub-steps per sample interval; default :func:`plate_substeps` (independent of the
-        design variables).
+        Sub-steps per sample interval; default the element scheme's for the batch's fastest
+        design (:func:`~platform_suspension.simulation.structure_run.simulate_structure_batch`).
     weighting : str, default "Wd"
-        ISO 2631-1 weighting of the seat accelerations.
+        ISO 2631-1 weighting of the seat accelerations: the seat outputs' Wd (x and y, seated).
 
     Returns
     -------
     PlateMetrics
-        Arrays of one value per candidate, bit-identical to
-        ``simulate_plate(...).metrics(weighting)`` of the same design.
+        Arrays of one value per candidate. All-linear designs (passive) by the exact
+        discretisation with the weighting as recursive sections; the others by the compiled
+        scheme in parallel, each the single run of :func:`simulate_plate` without its
+        histories. The accelerations are weighted in the cabin's axes, the structure's
+        outputs: :func:`simulate_plate` resolves them in the plate's, turned by the yaw (module
+        docstring: within 3e-5 in a_w at the study's optima). ``rotation_rms`` is NaN: a batch tracks
+        the outputs' travels and the elements' deflections, not the yaw.
 
     Raises
     ------
     InputError
-        Unknown design variable, unequal lengths, non-physical candidates.
+        Unknown design variable, unequal lengths, non-physical candidates, a weighting other
+        than Wd.
     SimulationError
         A candidate diverged.
     """
-    from ..iso2631 import weighted_rms
+    from .structure_run import simulate_structure_batch
 
-    layout = layout_of(suspension)
-    rows = _candidate_rows(suspension, designs)
-    arr, fs, t0 = base_motion(base, start, duration)
-    substeps = _check_substeps(substeps, suspension, fs)
-    delay_steps = _delay_steps(layout, fs, substeps)
-    n_cand, n = rows.shape[0], arr.shape[1]
-    block = int(max(1, min(n_cand, _BLOCK_BYTES // (16 * n))))
-    acc = np.empty((block, 2, n))
-    sums = np.empty((block, S_SIZE))
-    status = np.empty(block, dtype=np.int64)
-    index = np.empty(block, dtype=np.int64)
-    a_w = np.empty((n_cand, 2))
-    rms = np.empty((n_cand, S_SIZE))
-    for i0 in range(0, n_cand, block):
-        i1 = min(n_cand, i0 + block)
-        m = i1 - i0
-        call_kernel(
-            integrate_plate_batch,
-            *layout.models, layout.flags, rows[i0:i1], layout.mass, layout.inertia, *layout.params,
-            layout.spring_moments,
-            layout.dm_axis, layout.dm_d, layout.dm_share, layout.seat_d, arr, fs, substeps,
-            delay_steps, layout.lag, acc[:m], sums[:m], status[:m], index[:m],
-        )
-        failed = np.flatnonzero(status[:m] != kernels.STATUS_OK)
-        if failed.size:
-            j = int(failed[0])
-            values = ", ".join(f"{k}={v:g}" for k, v in zip(suspension.design_variables, rows[i0 + j]))
-            raise SimulationError(f"candidate {i0 + j}: " + diverged_message(f"Plate({values})", t0 + index[j] / fs, substeps))
-        a_w[i0:i1] = weighted_rms(acc[:m], fs, weighting, axis=-1)
-        rms[i0:i1] = np.sqrt(sums[:m] / n)
-    out = [np.ascontiguousarray(c) for c in (a_w[:, 0], a_w[:, 1], rms[:, S_X], rms[:, S_Y], rms[:, S_THETA])]
+    if weighting != "Wd":
+        raise InputError(f"the plate's seat accelerations are weighted Wd (ISO 2631-1, seated, x and y), got "
+                         f"weighting {weighting!r}; give weighting='Wd' or weight simulate_plate's histories")
+    structure = plate_structure(suspension)
+    columns = _element_columns(suspension, _candidate_columns(suspension, designs))
+    record, _, _ = plate_record(base, start, duration)
+    with command_range_notices_silenced():  # _candidate_columns has warned once for the batch
+        m = simulate_structure_batch(structure, columns, record, duration, start_s=start, substeps=substeps)
+    x, y = SEAT_OUTPUTS
+    out = [np.ascontiguousarray(c) for c in (m.output(x), m.output(y), m.rms(x), m.rms(y))]
+    out.append(np.full(out[0].size, np.nan))
     for c in out:
         c.setflags(write=False)
     return PlateMetrics(*out, weighting)

@@ -8,7 +8,6 @@ import numpy as np
 
 from ..errors import InputError
 from ..models.plate import PLATE_AXES, PlateSuspension
-from .kernels import sum_of_squares
 
 @dataclass(frozen=True)
 class PlateMetrics:
@@ -17,12 +16,16 @@ class PlateMetrics:
     Attributes
     ----------
     weighted_rms_acceleration_x, weighted_rms_acceleration_y : float or numpy.ndarray
-        RMS of the Wd-weighted seat acceleration in the plate's x and y axes (Eq. 28) [m/s^2].
+        RMS of the Wd-weighted seat acceleration in the plate's x and y axes (Eq. 28) [m/s^2]
+        (from :func:`~platform_suspension.simulation.plate.simulate_plate_batch`: in the
+        cabin's axes).
     rms_relative_displacement_x, rms_relative_displacement_y : float or numpy.ndarray
         RMS of the seat's displacement relative to the cabin floor in x and y, about the
         static equilibrium (Eq. 29) [m].
     rotation_rms : float or numpy.ndarray
-        RMS of the plate's yaw about the static equilibrium [rad].
+        RMS of the plate's yaw about the static equilibrium [rad]; NaN from
+        :func:`~platform_suspension.simulation.plate.simulate_plate_batch` (a batch tracks the
+        seat's travel and the elements' deflections, not the yaw).
     weighting : str
         Frequency weighting of the accelerations, e.g. ``"Wd"``.
     """
@@ -106,8 +109,8 @@ class PlateResult:
     seat_relative_displacement : numpy.ndarray, shape (2, n)
         Seat reference point's displacement relative to the cabin floor, cabin x and y [m].
     seat_acceleration : numpy.ndarray, shape (2, n)
-        Seat absolute acceleration in the plate's x and y axes, mean over the sample interval
-        centred on each sample [m/s^2].
+        Seat absolute acceleration in the plate's x and y axes (turned by the yaw at each
+        sample), mean over the sample interval centred on each sample [m/s^2].
     rotation, yaw_rate, yaw_acceleration : numpy.ndarray
         Plate yaw about the equilibrium [rad], its rate [rad/s] and acceleration (interval
         mean) [rad/s^2].
@@ -118,7 +121,8 @@ class PlateResult:
         Per damper (order of ``geometry.dampers``): force opposing its relative motion [N]
         (Bouc-Wen: including the accumulator force), deflection about the equilibrium [m],
         relative velocity [m/s], absolute velocity of its attachment point along its axis
-        [m/s] (what its skyhook law uses), command [V or A; skyhook on/off; 0 passive].
+        [m/s] (what its skyhook law uses: the floor's velocity as the scheme integrates it from
+        the acceleration), command [V or A; skyhook on/off; 0 passive].
     base_displacement : numpy.ndarray, shape (2, n)
         Cabin floor displacement u, v [m].
     fs : float
@@ -154,7 +158,7 @@ class PlateResult:
         return int(self.time.size)
 
     def metrics(self, weighting: str = "Wd") -> PlateMetrics:
-        """Metrics at the seat reference point; bit-identical to :func:`simulate_plate_batch`.
+        """Metrics at the seat reference point.
 
         Parameters
         ----------
@@ -167,15 +171,11 @@ class PlateResult:
         """
         from ..iso2631 import weighted_rms
 
-        # The same call on a one-row block as the batch makes on its blocks.
-        a_w = weighted_rms(self.seat_acceleration[np.newaxis], self.fs, weighting, axis=-1)[0]
-        n = self.n_samples
+        a_w = weighted_rms(self.seat_acceleration, self.fs, weighting, axis=-1)
         d = self.seat_relative_displacement
-        return PlateMetrics(
-            float(a_w[0]), float(a_w[1]),
-            float(np.sqrt(sum_of_squares(d[0]) / n)), float(np.sqrt(sum_of_squares(d[1]) / n)),
-            float(np.sqrt(sum_of_squares(self.rotation) / n)), weighting,
-        )
+        rms = np.sqrt(np.mean(d * d, axis=1))
+        return PlateMetrics(float(a_w[0]), float(a_w[1]), float(rms[0]), float(rms[1]),
+                            float(np.sqrt(np.mean(self.rotation ** 2))), weighting)
 
     def seat_motion(self, axis: str) -> SeatMotion:
         """The seat's motion along ``"x"`` or ``"y"``, in the form of a 1-DOF unit's result."""

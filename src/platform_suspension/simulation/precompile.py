@@ -1,11 +1,11 @@
-"""Compile every kernel that loads eagerly, one process per platform, at the same time.
+"""Compile every kernel that loads eagerly and the element scheme's, one process each, at the same time.
 
-numba compiles on one core; a fresh installation's first run otherwise compiles the unit's and
-the plate's kernels one after the other (minutes). ``python -m
-platform_suspension.simulation.precompile`` (``make`` runs it before the demo and the tests)
-compiles each group of modules below in its own process, all at once, into numba's cache
-(``NUMBA_CACHE_DIR``), from which every later process loads them. With a warm cache it only
-loads them (seconds).
+numba compiles on one core; a fresh installation's first run otherwise compiles the unit's
+kernels and the element scheme's (every platform file's and the 3-DOF plate's) one after the
+other (minutes). ``python -m platform_suspension.simulation.precompile`` (``make`` runs it
+before the demo and the tests) compiles each group of modules below and each statement in its
+own process, all at once, into numba's cache (``NUMBA_CACHE_DIR``), from which every later
+process loads them. With a warm cache it only loads them (seconds).
 """
 
 from __future__ import annotations
@@ -18,10 +18,10 @@ import time
 #: shared helpers they all use compile in each group's process, a few seconds).
 KERNEL_GROUPS = (
     ("platform_suspension.simulation.unit_kernels", "platform_suspension.simulation.stroke"),
-    ("platform_suspension.simulation.plate_kernels",),
 )
-#: Statements that compile the lazily compiled kernels of platform files (the element scheme,
-#: its batch and the linear fast path), run in a process of their own beside the groups.
+#: Statements that compile the lazily compiled kernels of platform files and the 3-DOF plate (the
+#: element scheme, its batch and the linear fast path), run in a process of their own beside the
+#: groups.
 LAZY_KERNELS = ("from platform_suspension.simulation.structure_run import compile_kernels; compile_kernels()",)
 
 

@@ -1,38 +1,42 @@
 """Reference simulation of the 3-DOF plate with SciPy's adaptive ODE solvers (tests, benchmarks).
 
-An independent implementation of the equations of :mod:`~platform_suspension.simulation.plate`:
-the state ``(x_c, y_c, theta, x_c', y_c', theta', y_i, z_i)`` is integrated by
-:func:`scipy.integrate.solve_ivp` (LSODA by default) with the right-hand side written out in
-NumPy: kinematics with rotation matrices, every spring and damper one by one (the compiled
-code sums the springs through the layout's moments), the hysteretic variables z as ordinary
-states of the stiff solver (the compiled code updates them implicitly per stage), and every
-damper's skyhook law evaluated continuously inside the right-hand side, so that the solver's
-error control locates each switch (the compiled code holds a law over a sub-step and locates
-its switches by interpolation). Only the damper force laws are shared with the compiled code
-(the damper models of :mod:`platform_suspension.models`: one definition of each physical model).
+An independent implementation of the plate of :mod:`~platform_suspension.simulation.plate`
+with the exact rotation: the state ``(x_c, y_c, theta, x_c', y_c', theta', y_i, z_i)`` is
+integrated by :func:`scipy.integrate.solve_ivp` (LSODA by default) with the right-hand side
+written out in NumPy: kinematics with rotation matrices ``R(theta)`` (the element scheme's
+plate is linearised in the yaw), every spring and damper one by one, the hysteretic variables
+z as ordinary states of the stiff solver (the compiled scheme updates them implicitly per
+stage), and every damper's skyhook law evaluated continuously inside the right-hand side, so
+that the solver's error control locates each switch (the compiled scheme holds a law over a
+sub-step and locates its switches by interpolation). Only the damper force laws are shared
+with the compiled code (the damper models of :mod:`platform_suspension.models`: one definition
+of each physical model), and the sharing rule of the plate's springs and dampers
+(:func:`~platform_suspension.models.plate.attachment_shares`).
 
-Shared on purpose, as in the 1-DOF reference: the base motion is the cubic Hermite
-interpolant of the record's displacements and velocities, the run starts at the static
-equilibrium, and the outputs are defined identically (displacements about the equilibrium,
-seat acceleration as its mean over the sample interval centred on each sample, resolved in
-the plate's axes).
+The base motion is the cubic Hermite interpolant of the record's displacements and velocities
+(the compiled scheme is driven by the first-order hold of its accelerations); the run starts at
+the static equilibrium, solved here on this module's own statics; the outputs are defined as
+the compiled run's (displacements about the equilibrium, seat acceleration as its mean over
+the sample interval centred on each sample, resolved in the plate's axes).
 
 A continuously evaluated on-off law has sliding motions (it switches infinitely often about
 ``x' - u' = 0``), on which an adaptive solver stalls; an evaluation budget turns a stall into
 a :class:`~platform_suspension.errors.SimulationError`. It is slow (seconds per simulated
-second): use it to check the compiled kernels, not to optimise.
+second): use it to check the compiled scheme, not to optimise.
 """
 
 from __future__ import annotations
+
+from dataclasses import dataclass
 
 import numpy as np
 from scipy.integrate import solve_ivp
 
 from ..errors import InputError, SimulationError
-from ..models.plate import PlateSuspension
-from ..models.plate import PLATE_AXES
-from .engine import damper_model_of
-from .plate import PlateResult, base_motion, design_row, layout_of
+from ..models.plate import PLATE_AXES, PlateSuspension, attachment_shares
+from ..models.suspensions import SPRINGS_PER_UNIT
+from .plate import plate_record
+from .plate_results import PlateResult
 
 _J = np.array([[0.0, -1.0], [1.0, 0.0]])  # J d: d turned by +90 degrees
 
@@ -46,25 +50,71 @@ class _BudgetExceeded(Exception):
     pass
 
 
+@dataclass(frozen=True)
+class _Layout:
+    """The plate and one design as the right-hand side reads them.
+
+    Springs and dampers: axis (0 x, 1 y), attachment point relative to the centre of mass
+    (n, 2) [m], share of the direction's 1-DOF element; per direction (x, y): the unit's spring
+    stiffness k [N/m], damping level (c, c_sky [N s/m] or command [V or A]), damper parameter
+    vector, command lag [s] and delay [s].
+    """
+
+    mass: float
+    inertia: float
+    seat_d: np.ndarray
+    sp_axis: np.ndarray
+    sp_d: np.ndarray
+    sp_share: np.ndarray
+    dm_axis: np.ndarray
+    dm_d: np.ndarray
+    dm_share: np.ndarray
+    k: np.ndarray
+    level: np.ndarray
+    params: tuple
+    lag: np.ndarray
+    delay: tuple
+
+
+def _layout(suspension: PlateSuspension) -> _Layout:
+    if not isinstance(suspension, PlateSuspension):
+        raise InputError(f"suspension must be a PlateSuspension, got {type(suspension).__name__}; "
+                         "build one with PlateSuspension(x=..., y=...)")
+    g = suspension.geometry
+    com = np.array(g.com)
+    units = [getattr(suspension, axis) for axis in PLATE_AXES]
+
+    def pack(attachments):
+        axis = np.array([0 if u.axis == "x" else 1 for u in attachments], dtype=np.int64)
+        return axis, np.array([u.point for u in attachments], dtype=float).reshape(-1, 2) - com
+
+    sp_axis, sp_d = pack(g.springs)
+    dm_axis, dm_d = pack(g.dampers)
+    return _Layout(
+        g.mass, g.yaw_inertia, np.array(g.seat_point) - com, sp_axis, sp_d,
+        attachment_shares(g.springs, SPRINGS_PER_UNIT), dm_axis, dm_d, suspension.damper_shares(),
+        np.array([u.k for u in units]), np.array([u.level for u in units]),
+        tuple(tuple(float(v) for v in u.parameter_vector()) for u in units),
+        np.array([u.lag for u in units]), tuple(float(u.delay) for u in units))
+
+
 class _PlateODE:
     """Right-hand side of the plate's equations of motion."""
 
     def __init__(self, suspension: PlateSuspension, base: np.ndarray, fs: float):
-        layout = layout_of(suspension)
+        layout = _layout(suspension)
         if any(d > 0 for d in layout.delay):
             raise InputError("the reference simulation has no pure command delay; set delay to 0 (a command_lag is "
                              "modelled)")
         self.layout = layout
-        self.design = design_row(suspension)
-        # Each direction's damper model: the definition the compiled kernels read.
-        self.dampers = [damper_model_of(getattr(suspension, axis)) for axis in PLATE_AXES]
-        self.levels = np.array([self.design[2 * a + 1] if self.dampers[a].level == "command" else 1.0
-                                for a in range(2)])
+        # Each direction's damper model: the definition the compiled scheme reads.
+        self.dampers = [getattr(suspension, axis).damper_model for axis in PLATE_AXES]
+        self.levels = np.array([layout.level[a] if self.dampers[a].level == "command" else 1.0 for a in range(2)])
         self.switching = np.array([d.switching for d in self.dampers])
         axes = np.eye(2)
         self.sp_axes = axes[layout.sp_axis]
         self.dm_axes = axes[layout.dm_axis]
-        self.sp_k = layout.sp_share * self.design[2 * layout.sp_axis]
+        self.sp_k = layout.sp_share * layout.k[layout.sp_axis]
         self.fs = fs
         self.disp = np.ascontiguousarray(base[[0, 2]].T)  # (n, 2): u, v
         self.vel = np.ascontiguousarray(base[[1, 3]].T)   # (n, 2): u', v'
@@ -129,7 +179,7 @@ class _PlateODE:
             ax = L.dm_axis[i]
             model, p = self.dampers[ax], L.params[ax]
             cc = model.prepare(p, float(cmd[i]))
-            f1, ydot[i] = model.force(p, cc, delta[i], rd[i], v_point[i], self.design[2 * ax + 1], yint[i], z[i])
+            f1, ydot[i] = model.force(p, cc, delta[i], rd[i], v_point[i], L.level[ax], yint[i], z[i])
             if model.z_rate is not None:
                 zdot[i] = model.z_rate(p, cc, delta[i], rd[i], yint[i], z[i])
             f_d[i] = L.dm_share[i] * f1
@@ -149,7 +199,7 @@ class _PlateODE:
 
     def equilibrium(self):
         """Static equilibrium ``(x_c - u, y_c - v, theta)`` [m, m, rad], solved here on this
-        module's own statics (scipy.optimize.root), independently of the compiled kernels'."""
+        module's own statics (scipy.optimize.root), independently of the compiled scheme's."""
         from scipy.optimize import root
 
         zero = (np.zeros(2), np.zeros(2))
@@ -200,15 +250,18 @@ def simulate_plate_reference(suspension: PlateSuspension, base, duration=None, *
     Returns
     -------
     PlateResult
-        The histories of :func:`~platform_suspension.simulation.plate.simulate_plate`
-        (``substeps`` is 0: adaptive).
+        The histories of :func:`~platform_suspension.simulation.plate.simulate_plate`, the
+        seat acceleration resolved in the plate's axes turned by the yaw (``substeps`` is 0:
+        adaptive).
 
     Raises
     ------
     SimulationError
         The solver failed or exceeded its evaluation budget.
     """
-    arr, fs, t0 = base_motion(base, start, duration)
+    _, windows, t0 = plate_record(base, start, duration)
+    arr = np.stack([m for w in windows for m in (w.displacement, w.velocity)])
+    fs = float(windows[0].fs)
     ode = _PlateODE(suspension, arr, fs)
     L, nd = ode.layout, ode.nd
     eq = ode.equilibrium()
@@ -240,7 +293,7 @@ def simulate_plate_reference(suspension: PlateSuspension, base, duration=None, *
     except _BudgetExceeded as exc:
         raise SimulationError(
             f"reference solver for {suspension.label()} stalled at t = {exc.args[0]:.4g} s ({budget} evaluations; "
-            "an on-off law is probably sliding); use a shorter window or the compiled engine"
+            "an on-off law is probably sliding); use a shorter window or simulate_plate"
         ) from None
     if not sol.success:
         raise SimulationError(f"reference solver failed for {suspension.label()}: {sol.message}")

@@ -45,8 +45,9 @@ MODEL_VALUES = {
     "mr-lugre": (("command",), ("force_scale", "command_lag", "delay")),
 }
 #: Values of a damper whose model is a DamperModel (one written outside the package; Python only):
-#: its level, its parameters (by name or in the model's order), the command's lag and delay.
-CUSTOM_MODEL_VALUES = ((), ("level", "command_lag", "delay"))
+#: its level, its parameters (by name or in the model's order), the command's lag and delay, and a
+#: factor on its force (force_scale, default 1: a plate damper's share of its direction's damper).
+CUSTOM_MODEL_VALUES = ((), ("level", "command_lag", "delay", "force_scale"))
 #: Values of an element that are not numbers.
 TEXT_VALUES = {"model", "parameter_set", "parameters"}
 #: Units of the element values, for reports.
@@ -107,7 +108,8 @@ class Element:
         ``spring``: k [N/m]; ``end-stop``: k [N/m], gap [m] (free travel each side of the static
         position), optional c [N s/m]; ``damper``: model (a name of :data:`DAMPER_MODELS`) and its
         values: passive c [N s/m]; skyhook c_sky [N s/m]; MR command [V or A], parameter_set,
-        force_scale, command_lag [s], delay [s].
+        force_scale, command_lag [s], delay [s]; a DamperModel (Python only) its parameters,
+        level, command_lag [s], delay [s] and force_scale (a factor on its force [-]).
     count : int
         Identical elements in parallel (their forces add).
     velocity : Mapping[str, float] or None
@@ -155,6 +157,7 @@ class Element:
 
         kwargs = {k: v for k, v in self.values.items() if k != "model"}
         if self.custom_model:
+            kwargs.pop("force_scale", None)  # a factor on the element's force, not the model's
             try:
                 return DamperSuspension(self.model, 1.0, **kwargs)
             except (InputError, TypeError) as exc:

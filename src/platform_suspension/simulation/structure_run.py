@@ -87,6 +87,8 @@ def _scheme_element(structure: Structure, e, substep_s: float, law: int = 0):
         return ei, er, p
     s = e.suspension()
     model = s.damper_model
+    if e.custom_model and e.values.get("force_scale") is not None:
+        er[el.ER_COUNT] = e.count * e.values["force_scale"]  # its force factor (the built-in MR's is in p)
     ei[el.EI_KIND] = model.kernel_code
     ei[el.EI_LAW] = law
     switching = model.switching
