@@ -1,7 +1,8 @@
 """A platform is data: platform files, the one scheme that reads them, the linear fast path.
 
-Each number is held to something independent: the unit's established engine (same filtered
-input), a linear system's transfer function, a fine-step SciPy solution with the end stops.
+Each number is held to something independent: a linear system's transfer function, a fine-step
+SciPy solution with the end stops; the packaged unit and plate files to the structures the
+paper's platforms are written as.
 """
 
 import copy
@@ -46,15 +47,25 @@ def test_packaged_platforms_load():
     ("mr-bouc-wen", {"damper.model": "mr-bouc-wen", "damper.command": 1.0}, lambda: MRBoucWen(K_UNIT, 1.0)),
     ("mr-lugre", {"damper.model": "mr-lugre", "damper.command": 1.0}, lambda: MRLuGre(K_UNIT, 1.0, n_dampers=1)),
 ])
-def test_unit_file_matches_the_unit_engine(record, model, values, old):
-    """The unit as a file, driven by the base acceleration, gives the unit engine's numbers
-    (driven by the base displacement) on the same filtered input, within the schemes' error."""
+def test_unit_file_is_the_unit_of_simulate(record, model, values, old):
+    """The packaged unit file is the unit that simulate() writes as a platform (engine.unit_structure):
+    the same mass, stiffness and damping, the same damper element; so the two give the same numbers
+    (simulate itself is held to the SciPy reference in tests/test_simulation_reference.py)."""
+    from platform_suspension.simulation.engine import unit_structure
+
+    unit = load_platform("unit").with_values(values)
+    built = unit_structure(old(), MASS_UNIT)
+    for matrix in ("mass_matrix", "stiffness_matrix", "damping_matrix"):
+        a, b = getattr(built, matrix), getattr(unit, matrix)
+        np.testing.assert_array_equal(a if isinstance(a, np.ndarray) else a(), b if isinstance(b, np.ndarray) else b())
+    damper, file_damper = built.element("damper"), unit.element("damper")
+    assert (damper.model, damper.count, dict(damper.row)) == (file_damper.model, file_damper.count, dict(file_damper.row))
     ref = simulate(old(), MASS_UNIT, record.axis("x"), 20.0, start=10.0).metrics()
-    new = simulate_structure(load_platform("unit").with_values(values), record, 20.0, start_s=10.0).metrics()
+    new = simulate_structure(unit, record, 20.0, start_s=10.0).metrics()
     out = new.outputs["platform"]
-    assert out.weighted_rms_acceleration_m_s2 == pytest.approx(ref.weighted_rms_acceleration, rel=5e-4)
-    assert out.rms_travel_m == pytest.approx(ref.rms_relative_displacement, rel=5e-4)
-    assert out.peak_travel_m == pytest.approx(ref.peak_relative_displacement, rel=1e-3)
+    assert out.weighted_rms_acceleration_m_s2 == pytest.approx(ref.weighted_rms_acceleration, rel=1e-12)
+    assert out.rms_travel_m == pytest.approx(ref.rms_relative_displacement, rel=1e-12)
+    assert out.peak_travel_m == pytest.approx(ref.peak_relative_displacement, rel=1e-12)
     assert new.elements["springs"].rms_relative_displacement_m == pytest.approx(out.rms_travel_m, rel=1e-12)
 
 
@@ -188,27 +199,30 @@ def test_a_batch_runs_designs_clear_of_their_stops_exactly(record):
     assert contacts[0] > 0 and contacts[-1] == 0
 
 
-def test_plate_file_is_the_plate_geometry_linearised(record):
-    """The packaged plate.toml: its stiffness matrix is the plate model's sum k g g^T of the
-    default geometry, and its run gives the plate engine's seat metrics (exact rotation) within
-    the schemes' difference (yaw RMS 5e-4 rad: the linearisation itself is of order 1e-7)."""
+def test_plate_file_is_the_plate_structure_of_the_default_geometry():
+    """The packaged plate.toml is what plate_structure builds from the default geometry and the
+    study's Table 1 passive optimum: the same mass matrix, elements (rows, counts, values) and
+    outputs to 1e-12; and its stiffness matrix is the plate model's sum k g g^T."""
     from platform_suspension.models.plate import PlateSuspension, attachment_jacobian, default_plate_geometry
-    from platform_suspension.simulation.plate import simulate_plate
+    from platform_suspension.simulation.plate import plate_structure
 
     g = default_plate_geometry()
+    built = plate_structure(PlateSuspension(Passive(4119.7, 1108.8), Passive(3691.4, 1169.1), g))
+    plate = load_platform("plate")
+    assert (built.coordinates, built.base) == (plate.coordinates, plate.base)
+    np.testing.assert_allclose(built.mass_matrix, plate.mass_matrix, rtol=1e-12, atol=0.0)
+    assert [e.name for e in built.elements] == [e.name for e in plate.elements]
+    for a, b in zip(built.elements, plate.elements):
+        assert (a.kind, a.count, a.model, sorted(a.row), sorted(a.values)) == (
+            b.kind, b.count, b.model, sorted(b.row), sorted(b.values))
+        assert [a.row[k] for k in sorted(a.row)] == pytest.approx([b.row[k] for k in sorted(b.row)], rel=1e-12)
+        numbers = [k for k in a.values if k != "model"]
+        assert [a.values[k] for k in numbers] == pytest.approx([b.values[k] for k in numbers], rel=1e-12)
+    assert [(o.name, o.axis, sorted(o.acceleration)) for o in built.outputs] == [
+        (o.name, o.axis, sorted(o.acceleration)) for o in plate.outputs]
+    for a, b in zip(built.outputs, plate.outputs):
+        assert [a.acceleration[k] for k in sorted(a.acceleration)] == pytest.approx(
+            [b.acceleration[k] for k in sorted(b.acceleration)], rel=1e-12)
     rows = attachment_jacobian(g.springs, g.com)
     k = np.array([4119.7 if s.axis == "x" else 3691.4 for s in g.springs])
-    plate = load_platform("plate")
     assert plate.stiffness_matrix() == pytest.approx((rows.T * k) @ rows, rel=1e-12, abs=1e-9)
-    assert plate.mass_matrix == pytest.approx(np.diag([g.mass, g.mass, g.yaw_inertia]), rel=1e-12)
-    ref = simulate_plate(PlateSuspension(Passive(4119.7, 1108.8), Passive(3691.4, 1169.1)), record, 20.0,
-                         start=10.0).metrics()
-    run = simulate_structure(plate, record, 20.0, start_s=10.0)
-    m = run.metrics()
-    for axis in "xy":
-        assert m.outputs[f"seat_{axis}"].weighted_rms_acceleration_m_s2 == pytest.approx(
-            getattr(ref, f"weighted_rms_acceleration_{axis}"), rel=2e-4)
-        assert m.outputs[f"seat_{axis}"].rms_travel_m == pytest.approx(
-            getattr(ref, f"rms_relative_displacement_{axis}"), rel=2e-4)
-    theta = run.relative_coordinates[2]
-    assert np.sqrt(np.mean(theta ** 2)) == pytest.approx(ref.rotation_rms, rel=1e-3)

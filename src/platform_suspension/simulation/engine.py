@@ -17,7 +17,7 @@ import numpy as np
 
 from ..errors import InputError, SimulationError
 from ..models import SPRINGS_PER_UNIT, SUSPENSION_TYPES, DamperModel
-from ..models.suspensions import CommandRangeWarning
+from ..models.suspensions import CommandRangeWarning, command_range_notices_silenced
 from . import structure_run
 from .results import BatchMetrics, SimulationResult, StrokeResponse
 from .structure import Element, Output, Structure
@@ -65,10 +65,10 @@ def _mass(mass) -> float:
     return value
 
 
-def damper_element(suspension, row: Mapping[str, float], name: str = "damper", level=None) -> Element:
+def damper_element(suspension, row: Mapping[str, float], name: str = "damper", count: int | None = None,
+                   share: float = 1.0) -> Element:
     """The damper(s) of a suspension design as one element along `row` (the inverse of
-    :meth:`Element.suspension`): its model, level, parameters and command dynamics, its
-    ``n_dampers`` as the element's count.
+    :meth:`Element.suspension`): its model, level, parameters and command dynamics.
 
     Parameters
     ----------
@@ -77,17 +77,27 @@ def damper_element(suspension, row: Mapping[str, float], name: str = "damper", l
         The relative coordinate the damper acts along.
     name : str
         The element's name.
-    level : float, optional
-        The damper's level (c, c_sky, command or level) instead of the design's.
+    count : int, optional
+        Identical dampers of the element; default the design's ``n_dampers``.
+    share : float, default 1
+        The share of the design's damper each of them carries [-] (its c or c_sky, an MR damper's
+        force-size factor, a force factor on a model written outside the package).
     """
     damper_model_of(suspension)
-    model = next((key for key, cls in SUSPENSION_TYPES.items() if type(suspension) is cls), suspension.model
-                 if hasattr(suspension, "model") else None)
+    model = next((key for key, cls in SUSPENSION_TYPES.items() if type(suspension) is cls), None)
     values = {f.name: getattr(suspension, f.name) for f in dataclasses.fields(suspension)
-              if f.name not in ("k", "n_dampers", "model")}
-    if level is not None:
-        values[suspension.level_variable] = float(level)
-    return Element(name, "damper", row, {"model": model, **values}, count=int(suspension.n_dampers))
+              if f.name not in ("k", "n_dampers", "model") and getattr(suspension, f.name) is not None}
+    if values.get("delay") == 0.0:
+        del values["delay"]
+    if share != 1.0:
+        if model is None:
+            values["force_scale"] = share
+        elif model in ("passive", "skyhook"):
+            values[suspension.level_variable] = share * suspension.level
+        else:
+            values["force_scale"] = share * suspension.scale
+    return Element(name, "damper", row, {"model": suspension.model if model is None else model, **values},
+                   count=int(suspension.n_dampers if count is None else count))
 
 
 def unit_structure(suspension, mass, axis: str = "x", weighting: str | None = None) -> Structure:
@@ -135,8 +145,7 @@ def default_substeps(suspension, mass: float, fs: float, level=None) -> int:
         Damper level(s) instead of the design's (a batch's candidates: the largest).
     """
     damper_model_of(suspension)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", CommandRangeWarning)  # a level's range is the caller's to warn of
+    with command_range_notices_silenced():  # a level's range is the caller's to warn of
         if level is not None:
             top = float(np.max(np.asarray(level, dtype=float)))
             suspension = suspension.replace(**{suspension.level_variable: top})
@@ -365,8 +374,7 @@ def simulate_batch(suspension, designs, mass, base, duration=None, *, start=0.0,
     structure = unit_structure(suspension, mass, _axis(base), weighting)
     columns = {"springs.k": k, f"damper.{level_name}": level}
     try:
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", CommandRangeWarning)  # warned above, once for the batch
+        with command_range_notices_silenced():  # warned above, once for the batch
             m = batch_on_base(structure, columns, window.acceleration, window.velocity[:1], fs, start_s=t0,
                               substeps=substeps)
     except DesignDiverged as exc:

@@ -1,11 +1,10 @@
-"""Compile every kernel that loads eagerly, one process per platform, at the same time.
+"""Compile the kernels a study needs into numba's cache, in parallel processes.
 
-numba compiles on one core; a fresh installation's first run otherwise compiles the unit's and
-the plate's kernels one after the other (minutes). ``python -m
-platform_suspension.simulation.precompile`` (``make`` runs it before the demo and the tests)
-compiles each group of modules below in its own process, all at once, into numba's cache
+numba compiles on one core. ``python -m platform_suspension.simulation.precompile`` (``make``
+runs it before the demo and the tests) runs each statement below in its own process, all at
+once: the element scheme (one run and a batch) and the linear fast path, into numba's cache
 (``NUMBA_CACHE_DIR``), from which every later process loads them. With a warm cache it only
-loads them (seconds).
+loads them (seconds). The form for models written outside the package compiles on first use.
 """
 
 from __future__ import annotations
@@ -14,17 +13,14 @@ import subprocess
 import sys
 import time
 
-#: Modules whose kernels compile when they load, in groups that compile independently (the
-#: shared helpers they all use compile in each group's process, a few seconds).
-KERNEL_GROUPS = ()
-#: Statements that compile the lazily compiled kernels of platform files (the element scheme,
-#: its batch and the linear fast path), run in a process of their own beside the groups.
-LAZY_KERNELS = ("from platform_suspension.simulation.structure_run import compile_kernels; compile_kernels()",)
+#: Statements that compile the kernels, each run in a process of its own.
+COMPILE_STATEMENTS = tuple(
+    f"from platform_suspension.simulation.structure_run import compile_kernels; compile_kernels({part!r})"
+    for part in ("scheme", "linear"))
 
 
-def compile_in_parallel(groups=KERNEL_GROUPS, statements=LAZY_KERNELS) -> float:
-    """Import each group of modules in its own Python process, and run each statement in one,
-    all at once; the wall time [s].
+def compile_in_parallel(statements=COMPILE_STATEMENTS) -> float:
+    """Run each statement in its own Python process, all at once; the wall time [s].
 
     Raises
     ------
@@ -32,9 +28,8 @@ def compile_in_parallel(groups=KERNEL_GROUPS, statements=LAZY_KERNELS) -> float:
         When a process fails (its error is on standard error).
     """
     start = time.perf_counter()
-    commands = ["import " + ", ".join(group) for group in groups] + list(statements)
-    processes = [subprocess.Popen([sys.executable, "-c", command]) for command in commands]
-    failed = [command for command, process in zip(commands, processes) if process.wait() != 0]
+    processes = [subprocess.Popen([sys.executable, "-c", statement]) for statement in statements]
+    failed = [statement for statement, process in zip(statements, processes) if process.wait() != 0]
     if failed:
         raise RuntimeError(f"compiling the kernels of {'; '.join(failed)} failed (the error is above)")
     return time.perf_counter() - start

@@ -96,6 +96,8 @@ def _scheme_element(structure: Structure, e, substep_s: float, law: int = 0):
         return ei, er, p
     s = e.suspension()
     model = s.damper_model
+    if e.custom_model and e.values.get("force_scale") is not None:
+        er[el.ER_COUNT] = e.count * e.values["force_scale"]  # its force factor (the built-in MR's is in p)
     ei[el.EI_KIND] = model.kernel_code
     ei[el.EI_LAW] = law
     switching = model.switching
@@ -484,12 +486,15 @@ def _linear_batch(structure, a: StructureArrays, AK, AC, acc, fs):
     return np.sqrt(weighted_sq / N), travel
 
 
-def compile_kernels() -> None:
-    """Compile (or load from numba's cache) the kernels every platform file uses: one run of the
-    scheme, a batch of it and a batch of the linear fast path, on a small seat over 1 s."""
+def compile_kernels(part: str = "all") -> None:
+    """Compile (or load from numba's cache) the kernels every platform uses, on a small seat over
+    1 s: ``"scheme"`` one run of the element scheme and a batch of it, ``"linear"`` a batch of the
+    linear fast path, ``"all"`` both (:mod:`.precompile` runs the two parts in two processes)."""
     from ..excitation import from_arrays
     from .structure import Element, Output
 
+    if part not in ("all", "scheme", "linear"):
+        raise InputError(f"part {part!r} is unknown; choose all, scheme or linear")
     row = {"frame": 1.0, "z": -1.0}
     cushion = {"occupant": 1.0, "frame": -1.0}
     linear = Structure("seat", ("frame", "occupant"), [[20.0, 0.0], [0.0, 60.0]], ("z",), (
@@ -498,6 +503,9 @@ def compile_kernels() -> None:
     stops = Element("stops", "end-stop", row, {"k": 2e5, "gap": 0.01, "c": 500.0})
     seat = dataclasses.replace(linear, elements=linear.elements + (stops,))
     record = from_arrays(200.0, z=np.sin(np.arange(400) / 20.0), highpass_hz=0.0)
-    simulate_structure(seat, record, 1.0)
-    simulate_structure_batch(seat, {"spring.k": [8000.0, 12000.0]}, record, 1.0)
-    simulate_structure_batch(linear, {"spring.k": [8000.0, 12000.0]}, record, 1.0)
+    if part in ("all", "scheme"):
+        simulate_structure(seat, record, 1.0)
+        skyhook = seat.with_values({"damper.model": "skyhook", "damper.c_sky": 800.0})  # always the scheme
+        simulate_structure_batch(skyhook, {"spring.k": [8000.0, 12000.0]}, record, 1.0)
+    if part in ("all", "linear"):
+        simulate_structure_batch(linear, {"spring.k": [8000.0, 12000.0]}, record, 1.0)
