@@ -166,7 +166,9 @@ def test_bad_settings_are_input_errors():
 @pytest.mark.skipif(not SHARED_RECORD.is_file(), reason=f"shared SD-1000 test record not found at {SHARED_RECORD}")
 def test_identification_on_the_shared_record_beats_the_published_set():
     test = load_damper_test(SHARED_RECORD)
-    result = identify_damper(test, seed=0)  # defaults: train on the first 60 %, validate on the last 40 %
+    # Train on the first 60 %, validate on the last 40 %, with a fifth of the default search
+    # budget (about 900 simulations, not 4,200: the default's 0.173 / 0.178 are the README's).
+    result = identify_damper(test, seed=0, popsize=4, maxiter=12, polish_evaluations=150)
     train, = result.error("training")
     valid, = result.error("validation")
     start_train, = (e for e in result.start_errors if e.role == "training")

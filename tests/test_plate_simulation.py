@@ -222,8 +222,7 @@ def test_a_batch_of_switching_designs_is_their_single_runs(record, kind):
         for name in ("weighted_rms_acceleration_x", "weighted_rms_acceleration_y", "rms_relative_displacement_x",
                      "rms_relative_displacement_y"):
             assert getattr(batch, name)[j] == pytest.approx(getattr(single, name), rel=1e-13)
-    # A batch tracks the seat's travel and the elements' deflections, not the yaw.
-    assert np.all(np.isnan(batch.rotation_rms))
+        assert batch.rotation_rms[j] == single.rotation_rms == 0.0  # the centred plate does not yaw
     assert batch.total_value[0] == pytest.approx(np.hypot(batch.weighted_rms_acceleration_x[0],
                                                           batch.weighted_rms_acceleration_y[0]))
 
@@ -233,13 +232,14 @@ def test_a_batch_weights_the_seat_acceleration_in_the_cabin_s_axes(record, kind)
     """On the offset plate the single run resolves the seat acceleration in the plate's axes,
     turned by the yaw; a batch (no histories) weights the structure's cabin-axis outputs. At a
     yaw RMS of 0.2-1 mrad the two a_w differ by at most 3e-5 (measured; 1e-4 held); the travel
-    is the same quantity (passive: the exact discretisation against RK4, within 1e-9)."""
+    and the yaw are the same quantities (passive: the exact discretisation against RK4, within
+    1e-8)."""
     batch, singles = _batch_and_single_runs(record, kind, default_plate_geometry())
     for j, single in enumerate(singles):
         assert 1e-4 < single.rotation_rms < 2e-3
         for name in ("weighted_rms_acceleration_x", "weighted_rms_acceleration_y"):
             assert getattr(batch, name)[j] == pytest.approx(getattr(single, name), rel=1e-4)
-        for name in ("rms_relative_displacement_x", "rms_relative_displacement_y"):
+        for name in ("rms_relative_displacement_x", "rms_relative_displacement_y", "rotation_rms"):
             assert getattr(batch, name)[j] == pytest.approx(getattr(single, name), rel=1e-8)
 
 

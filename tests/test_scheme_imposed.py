@@ -1,5 +1,6 @@
 """The element scheme's imposed-motion path (a damper test): `stroke_response` is that path for
-one damper, and the damper tests' own integrator agrees with it."""
+one damper at a held command, `damper_force_response` for a command history, and the path
+converges as its sub-steps shrink."""
 
 import numpy as np
 import pytest
@@ -16,8 +17,9 @@ def _imposed_force(values, r, rd, fs, substeps):
     row = {"stroke": 1.0, "x": -1.0}
     s = Structure("damper test", ("stroke",), [[1.0]], ("x",), (Element("damper", "damper", row, values),),
                   (Output("rod", {"stroke": 1.0}, "x"),))
-    force, internal = imposed_motion_run(s, r[np.newaxis], rd[np.newaxis], fs, substeps)
-    assert force.shape == internal.shape == (1, r.size)
+    force, internal, command = imposed_motion_run(s, r[np.newaxis], rd[np.newaxis], fs, substeps)
+    assert force.shape == internal.shape == command.shape == (1, r.size)
+    np.testing.assert_array_equal(command[0], values["command"])
     return force[0]
 
 
@@ -27,7 +29,7 @@ def _imposed_force(values, r, rd, fs, substeps):
     ("lugre", MRLuGre(3000.0, 2.0, parameter_set="lord_rd1097_lugre_assumed"),
      {"model": "mr-lugre", "command": 2.0, "parameter_set": "lord_rd1097_lugre_assumed"}),
 ])
-def test_a_sinusoidal_stroke_gives_the_stroke_response_and_the_other_schemes_force(model, damper, values):
+def test_a_sinusoidal_stroke_gives_the_stroke_response_and_converges(model, damper, values):
     # Spencer et al.'s test: 1.5 cm at 2.5 Hz, two cycles at 2000 samples/s.
     fs, substeps = 2000.0, 4
     t = np.arange(int(2 * fs / 2.5)) / fs
@@ -35,7 +37,10 @@ def test_a_sinusoidal_stroke_gives_the_stroke_response_and_the_other_schemes_for
     r, rd = 0.015 * np.sin(w * t), 0.015 * w * np.cos(w * t)
     ours = _imposed_force(values, r, rd, fs, substeps)
     np.testing.assert_array_equal(ours, stroke_response(damper, r, rd, fs, substeps=substeps).force)
-    # The damper tests' own integrator (backward Euler for z, Heun for y, a sub-step mid-point
-    # motion), a different scheme at twenty times the rate: the same force within 1 %.
-    other = damper_force_response(damper, r, rd, damper.command, fs, eta=0.0, substeps=80).force
-    assert np.sqrt(np.mean((ours - other) ** 2)) < 0.01 * np.std(other)
+    # The command as a held history: the same force, to the bit.
+    held = damper_force_response(damper, r, rd, damper.command, fs, eta=0.0, substeps=substeps).force
+    np.testing.assert_array_equal(held, ours)
+    # Twenty times the rate: the same force within 1 % of its spread (the motion linear between
+    # the samples either way, so the difference is the integration's alone).
+    fine = damper_force_response(damper, r, rd, damper.command, fs, eta=0.0, substeps=80).force
+    assert np.sqrt(np.mean((ours - fine) ** 2)) < 0.01 * np.std(fine)

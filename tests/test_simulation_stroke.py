@@ -98,8 +98,8 @@ def _sine(fs=2000.0, f=2.5, amp=0.015, cycles=3):
 
 @pytest.mark.parametrize("model", ["bouc-wen", "lugre"])
 def test_constant_command_matches_the_products_stroke_response(model):
-    # Same damper, constant command, no command dynamics: the product's own stroke integrator
-    # (a different scheme) must give the same force.
+    # Same damper, constant command, no command dynamics: the held-command path of the scheme
+    # (stroke_response at 10 sub-steps) and its command-history path give the same force.
     t, x, v = _sine()
     if model == "bouc-wen":
         damper = MRBoucWen(3000.0, 1.5, parameter_set="spencer_1997_sd1000")

@@ -23,6 +23,10 @@ def run(argv, capsys):
     return exit_info.value.code, out, err
 
 
+# One worker computes the module's fixture once.
+pytestmark = pytest.mark.xdist_group("study-reproduce")
+
+
 @pytest.fixture(scope="module")
 def full(tmp_path_factory):
     """The default reproduction (six optimisations on the embedded record), run once."""

@@ -13,6 +13,10 @@ from platform_suspension.models import load_parameter_set
 CALIBRATED_X = load_parameter_set("spencer_1997_sd1000_calibrated").force_scale
 
 
+# One worker computes the module's fixture once.
+pytestmark = pytest.mark.xdist_group("study-sizing")
+
+
 @pytest.fixture(scope="module")
 def x_sizing():
     # Three sizes: the calibrated damper, one twice its size, the full-size SD-1000; one delay.

@@ -3,7 +3,7 @@
 Every parameter of the model, its command dependence, the command filter rate eta, the
 accumulator force k1 x0 (Bouc-Wen) and optionally a pure command delay are fitted to the
 measured force of one or more damper tests (:class:`~platform_suspension.identification.
-test_data.DamperTest`) with the compiled damper
+test_data.DamperTest`) with the damper on the element scheme
 (:func:`~platform_suspension.simulation.stroke.damper_force_response`):
 
 1. *Start*: a parameter set (default: Spencer et al. 1997 for Bouc-Wen, the assumed RD-1097
@@ -22,7 +22,8 @@ test_data.DamperTest`) with the compiled damper
 The misfit is the sum over training tests of the squared normalised RMS error
 ``(RMS(F_model - F_measured) / std(F_measured))^2``, evaluated at every `stride`-th sample
 of a simulation at every sample with `substeps` sub-steps (the reported errors use the full
-records at the default 20 kHz integration). Deterministic for a seed.
+records at the default 20 kHz integration; on the SD-1000 record, one Runge-Kutta step per
+sample is within 0.12 % of the force's spread of it). Deterministic for a seed.
 
 The held-out part of a training record (``train_fraction < 1``) is validated as the
 continuation of its record: the model runs over the whole record, driven by its measured
@@ -52,10 +53,9 @@ from typing import Mapping, Sequence
 
 import numpy as np
 
-from ..errors import InputError
+from ..errors import InputError, SimulationError
 from ..models.parameter_sets import MODEL_PARAMETERS, SCALED_PARAMETERS, DamperParameterSet, load_parameter_set
-from ..simulation.stroke import damper_force_response, damper_vector, normalised_rms_error, rms_error
-from ..simulation.stroke import bouc_wen_command_stroke, lugre_command_stroke
+from ..simulation.stroke import DamperTestRun, damper_force_response, damper_vector, normalised_rms_error, rms_error
 from .bounds import BoundHit, bound_hits, parameter_unit
 
 #: Default start set per model.
@@ -256,16 +256,16 @@ def _parameters(model: str, variables: Sequence[FitVariable], q: np.ndarray, fix
 
 
 class _Misfit:
-    """Force residual of a parameter vector on the training tests (compiled simulation)."""
+    """Force residual of a parameter vector on the training tests (the damper on the element scheme)."""
 
-    def __init__(self, model, variables, fixed, tests, stride, substeps):
+    def __init__(self, model, variables, fixed, tests, stride, substeps, parameter_set):
         self.model = model
         self.variables = variables
         self.fixed = fixed
         self.tests = tests
         self.stride = stride
-        self.substeps = substeps
-        self.kernel = bouc_wen_command_stroke if model == "bouc-wen" else lugre_command_stroke
+        self.runs = [DamperTestRun(parameter_set, t.displacement, t.velocity, t.command, t.fs, substeps)
+                     for t in tests]
         self.weights = [1.0 / (np.std(t.force) * math.sqrt(t.force[::stride].size)) for t in tests]
         self.evaluations = 0
 
@@ -276,8 +276,11 @@ class _Misfit:
         eta = p.get("eta", 0.0)
         delay = p.get("delay", 0.0)
         parts = []
-        for t, w in zip(self.tests, self.weights):
-            force, _, _ = self.kernel(vec, t.displacement, t.velocity, t.command, t.fs, self.substeps, eta, delay)
+        for t, run, w in zip(self.tests, self.runs, self.weights):
+            try:
+                force, _, _ = run.run(vec, eta, delay)
+            except SimulationError:  # a diverged candidate
+                force = np.full(t.force.size, np.nan)
             r = (force[::self.stride] - t.force[::self.stride]) * w
             if not np.all(np.isfinite(r)):
                 r = np.full(r.size, 10.0 * w * np.std(t.force))
@@ -330,7 +333,7 @@ def _errors(forces, tests, roles) -> list[RecordError]:
 
 def identify_damper(tests, *, model: str = "bouc-wen", start_from=None, validation=(), train_fraction: float = 0.6,
                     seed: int = 0, fit_delay: bool = True, span: float = 10.0, popsize: int = 6,
-                    maxiter: int = 40, polish_evaluations: int = 600, stride: int = 3, substeps: int = 2,
+                    maxiter: int = 40, polish_evaluations: int = 600, stride: int = 3, substeps: int = 1,
                     name: str = "identified_damper", progress: bool = False) -> IdentificationResult:
     """Identify a Bouc-Wen or LuGre parameter set from measured damper tests.
 
@@ -360,7 +363,7 @@ def identify_damper(tests, *, model: str = "bouc-wen", start_from=None, validati
         Largest number of simulations of the least-squares polish.
     stride : int, default 3
         Residual at every `stride`-th sample (the simulation runs at every sample).
-    substeps : int, default 2
+    substeps : int, default 1
         Sub-steps per sample of the simulation inside the fit.
     name : str
         Name of the identified set.
@@ -426,7 +429,7 @@ def identify_damper(tests, *, model: str = "bouc-wen", start_from=None, validati
                           start.command_range, "")
     variables = _variables(model, start_params, float(span), fit_delay)
     fixed = dict(start_params)
-    misfit = _Misfit(model, variables, fixed, training, int(stride), int(substeps))
+    misfit = _Misfit(model, variables, fixed, training, int(stride), int(substeps), start)
     bounds = [v.search_bounds for v in variables]
     q0 = np.array([v.to_search(min(max(v.start, v.lower), v.upper)) for v in variables])
 

@@ -129,14 +129,6 @@ def crossing_fraction(v0, rd0, v1, rd1):
     return min(max(theta, 0.0), 1.0)
 
 
-@jit(inline="always")
-def lagged(target, state, elapsed, tau):
-    """First-order lag output after `elapsed` seconds toward a held target (exact)."""
-    if tau <= 0.0:
-        return target
-    return target + (state - target) * math.exp(-elapsed / tau)
-
-
 @jit()
 def history_at(history, position):
     """Linear interpolation of command samples at a fractional sample index (held at the ends)."""
@@ -148,16 +140,6 @@ def history_at(history, position):
     i = int(math.floor(position))
     f = position - i
     return history[i] + f * (history[i + 1] - history[i])
-
-
-@jit()
-def hermite(s, period):
-    """Cubic Hermite weights at fraction s of an interval of length `period`: of (x0, v0, x1, v1)
-    for the value, then for its derivative."""
-    s2 = s * s
-    s3 = s2 * s
-    return ((2.0 * s3 - 3.0 * s2 + 1.0, (s3 - 2.0 * s2 + s) * period, -2.0 * s3 + 3.0 * s2, (s3 - s2) * period),
-            ((6.0 * s2 - 6.0 * s) / period, 3.0 * s2 - 4.0 * s + 1.0, (-6.0 * s2 + 6.0 * s) / period, 3.0 * s2 - 2.0 * s))
 
 
 # --------------------------------------------------------------------------- statics

@@ -25,7 +25,7 @@ from .structure_run import (INTEGRATION_RATE, MAX_STEP_RATE_PRODUCT, DesignDiver
                              imposed_motion_run, run_on_base)
 
 __all__ = ["INTEGRATION_RATE", "MAX_STEP_RATE_PRODUCT", "damper_element", "damper_model_of", "default_substeps",
-           "simulate", "simulate_batch", "stroke_response", "unit_structure"]
+           "damper_test_structure", "simulate", "simulate_batch", "stroke_response", "unit_structure"]
 
 #: The record axes a unit's output may be judged in, by the weighting asked for.
 _WEIGHTING_AXES = {"Wd": "x", "Wk": "z"}
@@ -46,13 +46,6 @@ def damper_model_of(suspension) -> DamperModel:
             f"{type(suspension).__name__}; build one from platform_suspension.models"
         )
     return model
-
-
-def kernel_model(suspension) -> tuple:
-    """What the plate's kernels take of a suspension's damper: ``(laws, switching, command_is_level, p)``."""
-    model = damper_model_of(suspension)
-    laws = model.kernel_code if model.kernel_code else model.laws
-    return laws, model.switching, model.level == "command", tuple(suspension.parameter_vector())
 
 
 def _mass(mass) -> float:
@@ -397,7 +390,7 @@ def _candidate_label(suspension, level_name: str, k: float, level: float) -> str
         return f"{type(suspension).__name__}(k={k:g}, {level_name}={level:g})"
 
 
-def _damper_test(damper, command: float):
+def damper_test_structure(damper, command: float):
     """One damper between a rod and a fixed base as a platform (its stroke the coordinate)."""
     from ..models import SUSPENSION_TYPES
     from .structure import Element, Output, Structure
@@ -419,7 +412,7 @@ def stroke_response(damper, displacement, velocity, fs, *, command=None, substep
     The damper characterisation test: the damper's internal states start at rest and follow
     the imposed stroke (e.g. a sinusoid), integrated by the element scheme's imposed-motion
     path (:func:`~platform_suspension.simulation.structure_run.imposed_motion_run`: the same
-    Runge-Kutta stages and stiff-state laws as :func:`simulate`, the stroke cubic Hermite between
+    Runge-Kutta stages and stiff-state laws as :func:`simulate`, the stroke linear between
     samples); the command is held from the start (no lag, no delay).
 
     Parameters
@@ -462,7 +455,7 @@ def stroke_response(damper, displacement, velocity, fs, *, command=None, substep
     if substeps is None:
         substeps = max(1, math.ceil(20000.0 / fs - 1e-9))
     substeps = _substeps(substeps, damper, 1.0, fs)
-    force, z = imposed_motion_run(_damper_test(damper, cmd), r[np.newaxis], rd[np.newaxis], fs, substeps)
+    force, z, _ = imposed_motion_run(damper_test_structure(damper, cmd), r[np.newaxis], rd[np.newaxis], fs, substeps)
     force, z = force[0], z[0]
     return StrokeResponse(time=np.arange(r.size) / fs, displacement=r, velocity=rd, force=force, internal=z,
                           command=cmd)

@@ -478,8 +478,8 @@ def simulate_plate_batch(suspension: PlateSuspension, designs, base, duration=No
         scheme in parallel, each the single run of :func:`simulate_plate` without its
         histories. The accelerations are weighted in the cabin's axes, the structure's
         outputs: :func:`simulate_plate` resolves them in the plate's, turned by the yaw (module
-        docstring: within 3e-5 in a_w at the study's optima). ``rotation_rms`` is NaN: a batch tracks
-        the outputs' travels and the elements' deflections, not the yaw.
+        docstring: within 3e-5 in a_w at the study's optima). ``rotation_rms`` is the yaw's RMS
+        about the static equilibrium [rad] (the travel of the yaw output).
 
     Raises
     ------
@@ -497,11 +497,11 @@ def simulate_plate_batch(suspension: PlateSuspension, designs, base, duration=No
     structure = plate_structure(suspension)
     columns = _element_columns(suspension, _candidate_columns(suspension, designs))
     record, _, _ = plate_record(base, start, duration)
+    with_yaw = dataclasses.replace(structure, outputs=structure.outputs + (_YAW_OUTPUT,))
     with command_range_notices_silenced():  # _candidate_columns has warned once for the batch
-        m = simulate_structure_batch(structure, columns, record, duration, start_s=start, substeps=substeps)
+        m = simulate_structure_batch(with_yaw, columns, record, duration, start_s=start, substeps=substeps)
     x, y = SEAT_OUTPUTS
-    out = [np.ascontiguousarray(c) for c in (m.output(x), m.output(y), m.rms(x), m.rms(y))]
-    out.append(np.full(out[0].size, np.nan))
+    out = [np.ascontiguousarray(c) for c in (m.output(x), m.output(y), m.rms(x), m.rms(y), m.rms(_YAW_OUTPUT.name))]
     for c in out:
         c.setflags(write=False)
     return PlateMetrics(*out, weighting)

@@ -23,9 +23,7 @@ class PlateMetrics:
         RMS of the seat's displacement relative to the cabin floor in x and y, about the
         static equilibrium (Eq. 29) [m].
     rotation_rms : float or numpy.ndarray
-        RMS of the plate's yaw about the static equilibrium [rad]; NaN from
-        :func:`~platform_suspension.simulation.plate.simulate_plate_batch` (a batch tracks the
-        seat's travel and the elements' deflections, not the yaw).
+        RMS of the plate's yaw about the static equilibrium [rad].
     weighting : str
         Frequency weighting of the accelerations, e.g. ``"Wd"``.
     """

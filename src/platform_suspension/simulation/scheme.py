@@ -38,13 +38,15 @@ switch fractions of the delayed law, then a first-order lag solved exactly at th
 times. An imposed command history (damper tests) is interpolated linearly, shifted by its
 delay, and lagged the same way.
 
-*Imposed motion* (damper tests): the coordinates follow given samples of displacement and
-velocity (cubic Hermite between samples) instead of the equations of motion; the elements'
-internal states are integrated as above.
+*Imposed motion* (damper tests): the coordinates and their rates follow given samples, each
+linear between samples as a test records them (two channels, the velocity not the derivative of
+the displacement's interpolant), instead of the equations of motion; the elements' internal
+states are integrated as above; such a run has no output accelerations (they stay 0).
 
 *Initial state.* The static equilibrium at rest relative to the base (Newton's method on the
 rest forces: a Bouc-Wen accumulator preload shifts it); Bouc-Wen y at the rest deflection,
-z = 0, commands 0.
+z = 0, commands 0; the lag of an imposed command history at the history's first (delayed)
+value, the filter at rest on the command a test starts with.
 
 *Outputs* at each sample t_k: the coordinates, each element's deflection about equilibrium,
 force and command, each travel row's value, and for each output point the mean over the
@@ -69,6 +71,8 @@ References
 
 from __future__ import annotations
 
+import math
+
 import numba
 import numpy as np
 from numba import prange
@@ -80,7 +84,7 @@ from ..models import end_stop, skyhook
 from .element_laws import (
     COMMAND_CONSTANT, COMMAND_HISTORY, COMMAND_SWITCHED, EI_COMMAND, EI_DELAY, EI_KIND, EI_LAW, ER_COUNT, ER_LAG,
     ER_LEVEL, ER_ON, KIND_END_STOP, KIND_SKYHOOK, NO_PARAMETERS, Z_END, Z_GIVEN, Z_MID, coefficients, crossing_fraction,
-    element_law, equilibrium, hermite, history_at, kinematics, lagged, parameters, prepared, prepared_coefficients)
+    element_law, equilibrium, history_at, kinematics, parameters, prepared, prepared_coefficients)
 
 STATUS_OK, STATUS_DIVERGED = 0, 1
 #: Largest force a run accepts [N] and largest deflection or travel [m].
@@ -93,14 +97,16 @@ DIVERGENCE_LIMIT = 10.0
 # and end of an RK4 piece and the lag state; the law's target before and after a located switch
 # (at fraction _SPLIT of the sub-step), the held contact side of an end stop before and after a
 # located contact; the states saved at the start of a sub-step; the deflection at equilibrium;
-# the recorded force. Then the delay lines (the law's value at the start of each sub-step, then
-# the fraction at which it switched to the next one's value).
+# the recorded force; the lag's decays over a quarter, half and whole piece of the length in
+# _DECAY_DT (one exp per piece length, not per piece). Then the delay lines (the law's value at
+# the start of each sub-step, then the fraction at which it switched to the next one's value).
 _D, _DD, _VABS, _DD1, _DD2, _DD3, _DD4 = range(7)
 _Y, _Z, _ZM, _Z4, _YTMP, _YD1, _YD2, _YD3, _YD4 = range(7, 16)
 _C1, _CQ, _CM, _CE, _LAG = range(16, 21)
 _TARGET, _TARGET_END, _TCUR, _SPLIT, _ON0, _SIDE, _SIDE_END, _MODE = range(21, 29)
 _Y_START, _Z_START, _LAG_START, _D_EQ, _FORCE = range(29, 34)
-_ROWS = 34
+_DECAY_DT, _DECAY_Q, _DECAY_M, _DECAY_E = range(34, 38)
+_ROWS = 38
 
 # numba passes every array argument of a call by value (its whole descriptor) and counts its
 # references: the stage loop is therefore written out inside integrate, and the helpers it
@@ -186,6 +192,8 @@ def integrate(AK, AC, E, F, G, S, SE, O, OE, D, EI, ER, P, base_acc, base_vel0, 
         command = EI[e, EI_COMMAND]
         W[_TARGET, e] = ER[e, ER_ON] if command == COMMAND_CONSTANT else 0.0
         W[_TARGET_END, e] = W[_TARGET, e]
+        if command == COMMAND_HISTORY:
+            W[_LAG, e] = history_at(history, -history_shift)
     K = np.zeros((4, n2))
     x = np.zeros(n2)
     x0 = np.zeros(n2)
@@ -199,6 +207,13 @@ def integrate(AK, AC, E, F, G, S, SE, O, OE, D, EI, ER, P, base_acc, base_vel0, 
     vo_sample = np.zeros(no)
     vo_prev = np.zeros(no)
     CCON, CCOFF = prepared_coefficients(EI, ER, P, laws)
+    # Each element's coefficients at the mid-point and end commands of the last piece: the second
+    # stage's serve the third and fourth, the end's the next piece's first when its command is the
+    # same (a lagged command's state); NaN: none yet.
+    CCMID = np.zeros((ne, 7))
+    CCEND = np.zeros((ne, 7))
+    for e in range(ne):
+        CCEND[e, 0] = np.nan
     if given:
         for i in range(n2):
             x[i] = imposed[i, 0]
@@ -226,7 +241,7 @@ def integrate(AK, AC, E, F, G, S, SE, O, OE, D, EI, ER, P, base_acc, base_vel0, 
     # The half-sample instant: the end of sub-step half_j (S even), or its middle (S odd: that
     # sub-step is taken in two halves, so the instant is a node).
     half_j = (substeps - 1) // 2
-    odd = substeps % 2 == 1
+    odd = substeps % 2 == 1 and not given  # (only the output accelerations need the instant)
     step = 0
     for k in range(N):
         last = k == N - 1
@@ -320,11 +335,16 @@ def integrate(AK, AC, E, F, G, S, SE, O, OE, D, EI, ER, P, base_acc, base_vel0, 
                                 continue
                             target = history_at(history, at + 0.5 * dt * fs)
                         if tau > 0.0:
+                            if dt != W[_DECAY_DT, e]:
+                                W[_DECAY_DT, e] = dt
+                                W[_DECAY_Q, e] = math.exp(-0.25 * dt / tau)
+                                W[_DECAY_M, e] = math.exp(-0.5 * dt / tau)
+                                W[_DECAY_E, e] = math.exp(-dt / tau)
                             state = W[_LAG, e]
                             W[_C1, e] = state
-                            W[_CQ, e] = lagged(target, state, 0.25 * dt, tau)
-                            W[_CM, e] = lagged(target, state, 0.5 * dt, tau)
-                            W[_CE, e] = lagged(target, state, dt, tau)
+                            W[_CQ, e] = target + (state - target) * W[_DECAY_Q, e]
+                            W[_CM, e] = target + (state - target) * W[_DECAY_M, e]
+                            W[_CE, e] = target + (state - target) * W[_DECAY_E, e]
                             W[_LAG, e] = W[_CE, e]
                         else:
                             W[_C1, e] = target
@@ -344,12 +364,9 @@ def integrate(AK, AC, E, F, G, S, SE, O, OE, D, EI, ER, P, base_acc, base_vel0, 
                         else:
                             tau_s, cm, cm2, yr, zr, zmode, rdr, ydr = tau0 + dt, _CE, _CM, _YTMP, _Z4, Z_END, _DD4, _YD4
                         if given:
-                            w = hermite(tau_s / period, period)
-                            for i in range(n):
-                                xs[i] = (w[0][0] * imposed[i, k] + w[0][1] * imposed[n + i, k]
-                                         + w[0][2] * imposed[i, k1] + w[0][3] * imposed[n + i, k1])
-                                xs[n + i] = (w[1][0] * imposed[i, k] + w[1][1] * imposed[n + i, k]
-                                             + w[1][2] * imposed[i, k1] + w[1][3] * imposed[n + i, k1])
+                            s_k = tau_s * fs
+                            for i in range(n2):
+                                xs[i] = imposed[i, k] + s_k * (imposed[i, k1] - imposed[i, k])
                         elif st == 0:
                             for i in range(n2):
                                 xs[i] = x0[i]
@@ -357,12 +374,12 @@ def integrate(AK, AC, E, F, G, S, SE, O, OE, D, EI, ER, P, base_acc, base_vel0, 
                             c = dt if st == 3 else hh
                             for i in range(n2):
                                 xs[i] = x0[i] + c * K[st - 1, i]
-                        for a in range(m):
+                        for a in range(0 if given else m):  # (an imposed motion's base is at rest)
                             a0 = base_acc[a, k]
                             slope = (base_acc[a, k1] - a0) / period
                             ba[a] = a0 + slope * tau_s
                             bv[a] = vb[a] + tau_s * (a0 + 0.5 * slope * tau_s)
-                        for i in range(n):
+                        for i in range(0 if given else n):  # (an imposed motion needs no rates)
                             K[st, i] = xs[n + i]
                             acc = 0.0
                             for jj in range(n):
@@ -394,8 +411,24 @@ def integrate(AK, AC, E, F, G, S, SE, O, OE, D, EI, ER, P, base_acc, base_vel0, 
                                 p = parameters(P, e)
                                 on = coefficients(CCON, e)
                                 off = coefficients(CCOFF, e)
-                                cc = prepared(kind, p, command, on, off, laws, law)
-                                cc2 = prepared(kind, p, W[cm2, e], on, off, laws, law) if zmode != Z_GIVEN else cc
+                                if st == 2:
+                                    cc = coefficients(CCMID, e)
+                                elif st == 0 and command == CCEND[e, 0]:
+                                    cc = coefficients(CCEND, e)
+                                else:
+                                    cc = prepared(kind, p, command, on, off, laws, law)
+                                if st == 1:
+                                    for c in range(7):
+                                        CCMID[e, c] = cc[c]
+                                elif st == 3:
+                                    for c in range(7):
+                                        CCEND[e, c] = cc[c]
+                                if st == 3:
+                                    cc2 = coefficients(CCMID, e)
+                                elif zmode != Z_GIVEN:
+                                    cc2 = prepared(kind, p, W[cm2, e], on, off, laws, law)
+                                else:
+                                    cc2 = cc
                                 if zmode == Z_MID:
                                     s_mid = 0.5 * (W[_DD1, e] + dd)
                                     zm = 0.0
@@ -415,7 +448,7 @@ def integrate(AK, AC, E, F, G, S, SE, O, OE, D, EI, ER, P, base_acc, base_vel0, 
                             if sample and st == 0 and frac == 0.0:
                                 W[_D, e] = d
                                 W[_FORCE, e] = f
-                            for i in range(n):
+                            for i in range(0 if given else n):
                                 K[st, n + i] -= F[i, e] * f
                         if st < 3:
                             c = dt if st == 2 else hh
@@ -521,7 +554,7 @@ def integrate(AK, AC, E, F, G, S, SE, O, OE, D, EI, ER, P, base_acc, base_vel0, 
                     W[_LAG, e] = W[_LAG_START, e]
             if last:
                 break
-            if j == half_j and no > 0:
+            if j == half_j and no > 0 and not given:
                 if not odd:
                     for o in range(no):
                         v = 0.0

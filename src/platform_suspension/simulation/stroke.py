@@ -19,20 +19,16 @@ in the set (and no lag given) the command acts at once.
 
 Integration
 -----------
-The record's samples are split into ``substeps`` sub-steps; displacement, velocity and the
-(delayed) command are interpolated linearly between samples. Per sub-step of length h:
+The element scheme's imposed-motion path (:class:`DamperTestRun`: one damper element between
+the imposed stroke and a fixed base,
+:func:`~platform_suspension.simulation.structure_run.imposed_motion_run`), as for every
+platform and :func:`~platform_suspension.simulation.stroke_response`: displacement, velocity
+and the (delayed) command each linear between samples; the filtered command solved exactly at
+the Runge-Kutta stage times; y by RK4 and the stiff z by the model's stable updates
+(:mod:`~platform_suspension.simulation.scheme`).
 
-* the filtered command is updated exactly for a command held at the sub-step's mid-point
-  value (:func:`first_order_lag`);
-* Bouc-Wen: the stiff hysteretic variable z by backward Euler with Newton's method inside a
-  bracket (:func:`~platform_suspension.models.bouc_wen.bouc_wen_z_solve`, L-stable, never
-  leaves its envelope), at the sub-step's end kinematics, coefficients at the end command;
-  the internal displacement y (a slow state, rate k0 / (c0 + c1) ~ 0.15 1/s for the
-  SD-1000) by Heun's method;
-* LuGre: the bristle deflection by the exact update at the mid-point velocity and command
-  (:func:`~platform_suspension.models.lugre.lugre_z_update_prepared`).
-
-The internal states start at rest: y = x(0), z = 0, u = v(0).
+The internal states start at rest: y = x(0), z = 0, u = v(0) (the filter at rest on the
+command the test starts with).
 
 References
 ----------
@@ -50,181 +46,68 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import InputError
-from ..models.bouc_wen import (
-    BW_K1,
-    BW_X0,
-    bouc_wen_force_prepared,
-    bouc_wen_prepare,
-    bouc_wen_vector,
-    bouc_wen_z_solve,
-)
-from ..models.lugre import lugre_force_prepared, lugre_prepare, lugre_vector, lugre_z_update_prepared
-from .._compiled import jit
-
-_NJIT = dict(error_model="python")
-
-
-@jit(**_NJIT)
-def first_order_lag(state, target, decay):
-    """Exact update of a first-order lag toward a held target over one step.
-
-    ``state' = (target - state) / tau``; with ``decay = exp(-dt / tau)`` the state after
-    ``dt`` is ``target + (state - target) decay``.
-    """
-    return target + (state - target) * decay
+from ..models.bouc_wen import bouc_wen_vector
+from ..models.lugre import lugre_vector
 
 #: Integration rate the default number of sub-steps aims at [1/s].
 DEFAULT_INTEGRATION_RATE = 20000.0
 
 
-@jit(**_NJIT)
-def _command_at(cmd, pos):
-    """Linear interpolation of the command samples at fractional sample index `pos` (clamped)."""
-    n = cmd.shape[0]
-    if pos <= 0.0:
-        return cmd[0]
-    if pos >= n - 1:
-        return cmd[n - 1]
-    i = int(math.floor(pos))
-    f = pos - i
-    return cmd[i] + f * (cmd[i + 1] - cmd[i])
-
-
-@jit(**_NJIT)
-def bouc_wen_command_stroke(p, x, v, cmd, fs, substeps, eta, delay):
-    """Force of a modified Bouc-Wen damper under imposed motion and a command history.
+class DamperTestRun:
+    """A damper test on the element scheme, its arrays built once: the force of one MR damper
+    for any parameter vector, command filter and delay (the candidates of an identification).
 
     Parameters
     ----------
-    p : tuple of float
-        Bouc-Wen parameter vector (:func:`~platform_suspension.models.bouc_wen.bouc_wen_vector`).
-    x, v : numpy.ndarray
+    parameter_set : DamperParameterSet
+        A set of the damper's model (Bouc-Wen or LuGre); each run gives its own parameter vector.
+    displacement, velocity : numpy.ndarray
         Imposed relative displacement [m] and velocity [m/s] at the samples.
-    cmd : numpy.ndarray
+    command : numpy.ndarray
         Applied command at the samples [V or A].
     fs : float
-        Sampling rate [1/s].
-    substeps : int
-        Sub-steps per sample interval (>= 1).
-    eta : float
-        Rate of the first-order command filter u' = -eta (u - v) [1/s]; 0 or inf for none.
-    delay : float
-        Pure delay of the command [s], >= 0.
-
-    Returns
-    -------
-    force : numpy.ndarray
-        Damper force at the samples [N].
-    z : numpy.ndarray
-        Hysteretic variable at the samples [m].
-    u : numpy.ndarray
-        Filtered (and delayed) command at the samples [V or A].
+        Sampling rate [1/s]; `substeps` per sample interval (>= 1).
     """
-    n = x.shape[0]
-    h = 1.0 / (fs * substeps)
-    filtered = eta > 0.0 and eta < np.inf
-    decay = math.exp(-eta * h) if filtered else 0.0
-    shift = delay * fs
-    force = np.empty(n)
-    zs = np.empty(n)
-    us = np.empty(n)
-    u = _command_at(cmd, -shift)
-    y = x[0]
-    z = 0.0
-    cc = bouc_wen_prepare(p, u)
-    f0, ydot = bouc_wen_force_prepared(p, cc, x[0], v[0], y, z)
-    force[0] = f0
-    zs[0] = z
-    us[0] = u
-    fe = f0
-    for k in range(n - 1):
-        x0 = x[k]
-        dx = x[k + 1] - x0
-        v0 = v[k]
-        dv = v[k + 1] - v0
-        for j in range(substeps):
-            s_mid = (j + 0.5) / substeps
-            s_end = (j + 1.0) / substeps
-            target = _command_at(cmd, k + s_mid - shift)
-            if filtered:
-                u = first_order_lag(u, target, decay)
-            else:
-                u = _command_at(cmd, k + s_end - shift)
-            cc = bouc_wen_prepare(p, u)
-            xe = x0 + s_end * dx
-            ve = v0 + s_end * dv
-            y_pred = y + h * ydot
-            z = bouc_wen_z_solve(p, cc, xe, ve, y_pred, z, h, math.nan)
-            _, yd_pred = bouc_wen_force_prepared(p, cc, xe, ve, y_pred, z)
-            y = y + 0.5 * h * (ydot + yd_pred)
-            fe, ydot = bouc_wen_force_prepared(p, cc, xe, ve, y, z)
-        force[k + 1] = fe
-        zs[k + 1] = z
-        us[k + 1] = u
-    return force, zs, us
 
+    def __init__(self, parameter_set, displacement, velocity, command, fs: float, substeps: int):
+        from ..models import MRBoucWen, MRLuGre
+        from ..models.suspensions import command_range_notices_silenced
+        from .engine import damper_test_structure
+        from .structure_run import imposed_motion_arrays
 
-@jit(**_NJIT)
-def lugre_command_stroke(p, x, v, cmd, fs, substeps, eta, delay):
-    """Force of a LuGre MR damper under imposed motion and a command history.
+        model = MRBoucWen if parameter_set.model == "bouc-wen" else MRLuGre
+        with command_range_notices_silenced():  # the command is the run's history, not this level
+            self.structure = damper_test_structure(model(1.0, 0.0, parameter_set=parameter_set), 0.0)
+        self.fs, self.substeps = float(fs), int(substeps)
+        self.arrays = imposed_motion_arrays(self.structure, self.fs, self.substeps, commanded=True)
+        self.motion = (np.asarray(displacement, dtype=float)[np.newaxis], np.asarray(velocity, dtype=float)[np.newaxis])
+        self.command = np.ascontiguousarray(command, dtype=float)
 
-    Parameters
-    ----------
-    p : tuple of float
-        LuGre parameter vector (:func:`~platform_suspension.models.lugre.lugre_vector`).
-    x, v : numpy.ndarray
-        Imposed relative displacement [m] (unused by the model, kept for a common signature)
-        and velocity [m/s] at the samples.
-    cmd : numpy.ndarray
-        Applied command at the samples [V or A].
-    fs : float
-        Sampling rate [1/s].
-    substeps : int
-        Sub-steps per sample interval (>= 1).
-    eta : float
-        Rate of a first-order command filter [1/s]; 0 or inf for none.
-    delay : float
-        Pure delay of the command [s], >= 0.
+    def run(self, vector, eta: float, delay: float):
+        """Force [N], internal variable z [m] and filtered command [V or A] at the samples.
 
-    Returns
-    -------
-    force, z, u : numpy.ndarray
-        Force [N], bristle deflection [m] and filtered command at the samples.
-    """
-    n = v.shape[0]
-    h = 1.0 / (fs * substeps)
-    filtered = eta > 0.0 and eta < np.inf
-    decay = math.exp(-eta * h) if filtered else 0.0
-    shift = delay * fs
-    force = np.empty(n)
-    zs = np.empty(n)
-    us = np.empty(n)
-    u = _command_at(cmd, -shift)
-    z = 0.0
-    cc = lugre_prepare(p, u)
-    f0, _ = lugre_force_prepared(cc, v[0], z)
-    force[0] = f0
-    zs[0] = z
-    us[0] = u
-    for k in range(n - 1):
-        v0 = v[k]
-        dv = v[k + 1] - v0
-        for j in range(substeps):
-            s_mid = (j + 0.5) / substeps
-            s_end = (j + 1.0) / substeps
-            target = _command_at(cmd, k + s_mid - shift)
-            if filtered:
-                u_mid = first_order_lag(u, target, math.sqrt(decay))
-                u = first_order_lag(u, target, decay)
-            else:
-                u_mid = target
-                u = _command_at(cmd, k + s_end - shift)
-            z = lugre_z_update_prepared(lugre_prepare(p, u_mid), v0 + s_mid * dv, z, h)
-        fe, _ = lugre_force_prepared(lugre_prepare(p, u), v[k + 1], z)
-        force[k + 1] = fe
-        zs[k + 1] = z
-        us[k + 1] = u
-    return force, zs, us
+        Parameters
+        ----------
+        vector : tuple of float
+            The model's parameter vector (:func:`damper_vector`).
+        eta : float
+            Rate of the command filter u' = -eta (u - v) [1/s]; 0 or inf for none.
+        delay : float
+            Pure delay of the command [s], >= 0.
+
+        Raises
+        ------
+        SimulationError
+            The run diverged.
+        """
+        from . import element_laws as el
+        from .structure_run import imposed_motion_run
+
+        self.arrays.P[0, :] = vector
+        self.arrays.ER[0, el.ER_LAG] = 1.0 / eta if 0.0 < eta < math.inf else 0.0
+        force, internal, command = imposed_motion_run(self.structure, *self.motion, self.fs, self.substeps,
+                                                      arrays=self.arrays, command=self.command, command_delay_s=delay)
+        return force[0], internal[0], command[0]
 
 
 @dataclass(frozen=True)
@@ -336,7 +219,7 @@ def _resolve_damper(damper):
 
 
 def damper_vector(parameter_set, force_scale: float) -> tuple:
-    """Packed parameter vector of a set at a total force-size factor (for the compiled kernels)."""
+    """Packed parameter vector of a set at a total force-size factor (a row of the scheme's ``P``)."""
     params = parameter_set.scaled_parameters(force_scale)
     return bouc_wen_vector(params) if parameter_set.model == "bouc-wen" else lugre_vector(params)
 
@@ -395,6 +278,8 @@ def damper_force_response(damper, displacement, velocity, command, fs, *, force_
     InputError
         Histories of unequal length, non-finite values, a non-positive rate, scale or
         number of sub-steps, a negative delay.
+    SimulationError
+        The force diverged (a set far outside its model's physical range).
 
     References
     ----------
@@ -427,17 +312,9 @@ def damper_force_response(damper, displacement, velocity, command, fs, *, force_
     if not (math.isfinite(delay) and delay >= 0):
         raise InputError(f"command delay must be >= 0 s, got {delay!r}; give e.g. 0.01")
     total = own_scale * scale
-    p = damper_vector(pset, total)
-    kernel = bouc_wen_command_stroke if pset.model == "bouc-wen" else lugre_command_stroke
-    force, internal, u = kernel(p, x, v, c, fs, substeps, eta, delay)
+    force, internal, u = DamperTestRun(pset, x, v, c, fs, substeps).run(damper_vector(pset, total), eta, delay)
     return DamperForceResponse(
         time=np.arange(x.size) / fs, displacement=x, velocity=v, command=c, filtered_command=u,
         force=force, internal=internal, model=pset.model, parameter_set=pset.name, force_scale=total,
         eta=eta, delay=delay, fs=fs, substeps=substeps,
     )
-
-
-def bouc_wen_preload(parameter_set, force_scale: float = 1.0) -> float:
-    """Accumulator force k1 x0 of a Bouc-Wen set at a force-size factor [N] (Spencer et al. 1997)."""
-    p = damper_vector(parameter_set, force_scale)
-    return float(p[BW_K1] * p[BW_X0])

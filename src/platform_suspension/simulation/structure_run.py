@@ -251,11 +251,13 @@ def diverged_message(label: str, t: float, substeps: int) -> str:
             f"or check that the design values are physical")
 
 
-def _stored_run(a: StructureArrays, base_acc, base_vel0, imposed, fs: float, substeps: int):
+def _stored_run(a: StructureArrays, base_acc, base_vel0, imposed, fs: float, substeps: int, history=None,
+                history_shift: float = 0.0):
     """One run of the scheme with its history: status, index, the history's row blocks by name
     (``r``, ``rd``, ``travel``: the D rows, ``deflection``, ``force``, ``command``, ``internal``;
     :func:`.scheme.integrate` fills them in that order), the output accelerations and the
-    elements' statistics."""
+    elements' statistics. `history` and `history_shift` [samples]: the imposed command of the
+    COMMAND_HISTORY elements and its delay."""
     from .scheme import integrate, run_kernel
 
     n, no, ne, nt, N = a.AK.shape[0], a.O.shape[0], a.G.shape[0], a.D.shape[0], base_acc.shape[1]
@@ -263,9 +265,11 @@ def _stored_run(a: StructureArrays, base_acc, base_vel0, imposed, fs: float, sub
     hist = np.zeros((sum(sizes.values()), N))
     acc_out = np.zeros((no, N))
     element_stats = np.zeros((ne, 4))
+    history = np.zeros(1) if history is None else np.ascontiguousarray(history, dtype=float)
     status, index = run_kernel(integrate, (a.AK, a.AC, a.E, a.F, a.G, a.S, a.SE, a.O, a.OE, a.D, a.EI, a.ER, a.P,
-                                           base_acc, base_vel0, imposed, np.zeros(1), 0.0, float(fs), int(substeps),
-                                           True, acc_out, np.zeros((nt, 2)), element_stats, hist), a.laws)
+                                           base_acc, base_vel0, imposed, history, float(history_shift), float(fs),
+                                           int(substeps), True, acc_out, np.zeros((nt, 2)), element_stats, hist),
+                               a.laws)
     rows, start = {}, 0
     for name, size in sizes.items():
         rows[name] = hist[start:start + size].copy()
@@ -273,13 +277,30 @@ def _stored_run(a: StructureArrays, base_acc, base_vel0, imposed, fs: float, sub
     return status, index, rows, acc_out, element_stats
 
 
-def imposed_motion_run(structure: Structure, coordinates, rates, fs: float, substeps: int):
+def imposed_motion_arrays(structure: Structure, fs: float, substeps: int, *, commanded: bool = False):
+    """The scheme's arrays of a structure for imposed-motion runs (:func:`imposed_motion_run`).
+
+    Every element's command is held at its level from the start (no lag, no delay), or, with
+    `commanded`, follows the run's command history through the lag in ``ER[:, ER_LAG]`` (none
+    here). Built once, the arrays serve many runs: a caller may change the parameter rows ``P``
+    and the lags between them (the candidates of an identification).
+    """
+    a = structure_arrays(structure, 1.0 / (fs * substeps))
+    a.ER[:, el.ER_LAG] = 0.0
+    a.EI[:, el.EI_DELAY] = 0
+    if commanded:
+        a.EI[:, el.EI_COMMAND] = el.COMMAND_HISTORY
+    return a
+
+
+def imposed_motion_run(structure: Structure, coordinates, rates, fs: float, substeps: int, *, arrays=None,
+                       command=None, command_delay_s: float = 0.0):
     """The elements of a structure whose coordinates follow imposed samples (a damper test).
 
-    The coordinates relative to the base follow `coordinates` and `rates` at the samples (cubic
-    Hermite between them) instead of the equations of motion; the elements' internal states are
+    The coordinates relative to the base follow `coordinates` and `rates` at the samples (each
+    linear between them) instead of the equations of motion; the elements' internal states are
     integrated by the scheme from rest (Bouc-Wen y at the first deflection, z = 0), each element's
-    command held at its level from the start (no lag, no delay).
+    command held at its level from the start, or following `command`.
 
     Parameters
     ----------
@@ -288,26 +309,36 @@ def imposed_motion_run(structure: Structure, coordinates, rates, fs: float, subs
         The coordinates relative to the base [m, rad] and their rates [m/s, rad/s] at the samples.
     fs : float
         Sampling rate [1/s]; `substeps` per sample interval.
+    arrays : StructureArrays, optional
+        The structure's arrays from :func:`imposed_motion_arrays` (default: built here, commanded
+        when `command` is given).
+    command : (N,) array_like, optional
+        The imposed command at the samples [V or A], linear between them, `command_delay_s` [s]
+        later, through each element's lag (its state starting at the command's first value).
 
     Returns
     -------
-    force, internal : (ne, N) arrays
-        Force [N] (count included) and stiff internal state z of each element the scheme
-        integrates (:attr:`StructureArrays.scheme_elements`).
+    force, internal, command : (ne, N) arrays
+        Force [N] (count included), stiff internal state z and command (delayed and lagged) of
+        each element the scheme integrates (:attr:`StructureArrays.scheme_elements`).
+
+    Raises
+    ------
+    SimulationError
+        The run diverged.
     """
     from .scheme import STATUS_OK
 
-    x = np.array(coordinates, dtype=float, ndmin=2)
-    xd = np.array(rates, dtype=float, ndmin=2)
-    a = structure_arrays(structure, 1.0 / (fs * substeps))
-    a.ER[:, el.ER_LAG] = 0.0
-    m, N = a.E.shape[1], x.shape[1]
-    status, index, rows, _, _ = _stored_run(a, np.zeros((m, N)), np.zeros(m), np.ascontiguousarray(np.vstack([x, xd])),
-                                            fs, substeps)
+    imposed = np.ascontiguousarray(np.vstack([np.array(coordinates, dtype=float, ndmin=2),
+                                              np.array(rates, dtype=float, ndmin=2)]))
+    a = arrays if arrays is not None else imposed_motion_arrays(structure, fs, substeps, commanded=command is not None)
+    m, N = a.E.shape[1], imposed.shape[1]
+    status, index, rows, _, _ = _stored_run(a, np.zeros((m, N)), np.zeros(m), imposed, fs, substeps, command,
+                                            command_delay_s * fs)
     if status != STATUS_OK:
         raise SimulationError(f"{structure.name}: the imposed-motion run diverged at sample {index} "
                               f"({substeps} sub-steps per sample); give more sub-steps")
-    return rows["force"], rows["internal"]
+    return rows["force"], rows["internal"], rows["command"]
 
 
 def _design_columns(structure: Structure, designs: Mapping) -> tuple[dict[str, np.ndarray], int]:
