@@ -253,3 +253,10 @@ def test_a_plate_with_three_springs_per_direction_reports_each_physical_spring_s
         assert float(row["k_per_spring_N_per_m"]) == per_spring
         assert f"{per_spring:.1f} (3 springs)" in printed
     assert "k per spring [N/m]" in printed and "k, 1 of 4 equiv. [N/m]" in printed
+
+
+def test_optimise_case_refuses_a_case_its_platform_optimises_jointly():
+    from platform_suspension.study.driver import optimise_case
+
+    with pytest.raises(InputError, match=r"optimises passive x with other cases .*run it with run_study"):
+        optimise_case(load_study("plate-3dof"), "passive", "x", None)

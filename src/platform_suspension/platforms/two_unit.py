@@ -112,6 +112,9 @@ class TwoUnitPlatform:
     #: How each direction's objectives are defined (stated in reports).
     objective_note = None
     options: tuple[str, ...] = ()
+    #: Each direction is a unit of one coordinate, optimised alone (what damper sizing, fleets,
+    #: a direction's stroke and the paper's unit findings need).
+    unit_per_direction = True
 
     @classmethod
     def from_options(cls, options, where: str = "study") -> "TwoUnitPlatform":
@@ -163,6 +166,14 @@ class TwoUnitPlatform:
                                        stroke_m=direction.stroke_m)
         return Problem(variables, evaluation, objectives=self.objectives, name=case.label,
                        constraints=() if direction.stroke_m is None else (STROKE_CONSTRAINT,))
+
+    def passive_transmissibility(self, study, case, frequency) -> np.ndarray:
+        """A passive case's transmissibility |x/u| at `frequency` [Hz], analytic (Eq. 1-2)."""
+        from .spectral import passive_unit_response
+
+        k = case.parameters["k"] * self.k_factor(study, case.direction)
+        t, _ = passive_unit_response(frequency, k, case.parameters["c"], study.directions[case.direction].mass_kg)
+        return np.abs(t)
 
     def natural_frequency(self, study, case, parameters) -> float | None:
         """Undamped natural frequency of a case's design, sqrt(springs k / m) / (2 pi) [Hz]."""

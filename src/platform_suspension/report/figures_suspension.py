@@ -57,18 +57,15 @@ def estimated_transmissibility(base_displacement, displacement, fs: float, segme
 def case_transmissibility(result, case, frequency=None):
     """(frequency [Hz], |x/u| [-], how) of one optimised case of a finished study.
 
-    A passive case of the two-unit platform is analytic (Eq. 1-2) on `frequency` (default
-    0.2-50 Hz); any other case is the H1 estimate from its stored history, blank below the
-    removed band and where the coherence is below :data:`MIN_COHERENCE`.
+    A passive case of a platform that gives it analytically (``passive_transmissibility``: the
+    two-unit platform, Eq. 1-2) is that on `frequency` (default 0.2-50 Hz); any other case is the
+    H1 estimate from its stored history, blank below the removed band and where the coherence is
+    below :data:`MIN_COHERENCE`.
     """
     study = result.study
-    if case.model == "passive" and result.platform == "two-unit":
-        from ..platforms.spectral import passive_unit_response
-
+    if case.model == "passive" and hasattr(study.platform, "passive_transmissibility"):
         f = np.geomspace(0.2, 50.0, 600) if frequency is None else np.asarray(frequency, dtype=float)
-        k = case.parameters["k"] * study.platform.k_factor(study, case.direction)
-        t, _ = passive_unit_response(f, k, case.parameters["c"], study.directions[case.direction].mass_kg)
-        return f, np.abs(t), "analytic"
+        return f, study.platform.passive_transmissibility(study, case, f), "analytic"
     h = case.history
     f, mag, coh = estimated_transmissibility(h.base_displacement, h.displacement, result.record.fs)
     # Shown only where the floor has content (above the removed band) and the estimate is sound.

@@ -545,8 +545,8 @@ def _directions(table: Mapping, platform, where: str, number) -> dict[str, Direc
                              "give the number of springs of stiffness k (the study: 4)")
         stroke = d.get("stroke_m")
         if stroke is not None:
-            if getattr(platform, "name", "") != "two-unit":
-                raise InputError(f"{where}: [directions.{name}].stroke_m applies to the two-unit platform; the "
+            if not getattr(platform, "unit_per_direction", False):
+                raise InputError(f"{where}: [directions.{name}].stroke_m applies to a platform of one unit per direction; the "
                                  f"{platform.name} platform takes none, so drop it")
             stroke = number(stroke, f"[directions.{name}].stroke_m")
         out[name] = Direction(name, mass, int(springs), str(d.get("part", "")), str(d.get("record_axis", name)),

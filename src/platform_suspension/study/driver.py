@@ -66,20 +66,20 @@ def optimise(study: StudyDefinition, unit, record, *, seed: int = 0, progress=No
 
 
 def optimise_case(study: StudyDefinition, suspension: str, direction: str, record, *, seed: int = 0, progress=None):
-    """Optimise one case of a two-unit study (one suspension in one direction) from scratch (Eq. 27).
+    """Optimise one case of a study (one suspension in one direction, optimised alone: a case of the
+    two-unit platform) from scratch (Eq. 27).
 
     Returns
     -------
     OptimizationResult
         Objectives ``f_acc`` (Eq. 28) and ``f_disp`` (Eq. 29) at the optimum in ``objectives``.
     """
-    from ..platforms import OptimisationUnit
-
-    if study.platform_name != "two-unit":
-        raise InputError(f"optimise_case optimises one direction of a two-unit study; {study.name!r} is a "
-                         f"{study.platform_name} study, run it with run_study")
     case = study.case(suspension, direction)
-    return optimise(study, OptimisationUnit(suspension, (case,)), record, seed=seed, progress=progress)
+    unit = next((u for u in study.platform.units(study) if u.cases == (case,)), None)
+    if unit is None:
+        raise InputError(f"optimise_case optimises one case that its platform optimises alone; {study.name!r} "
+                         f"optimises {case.label} with other cases ({study.platform_name}); run it with run_study")
+    return optimise(study, unit, record, seed=seed, progress=progress)
 
 
 def run_study(study, record=None, *, seed: int = 0, progress=None, compare=None) -> StudyResult:

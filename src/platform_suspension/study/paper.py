@@ -65,7 +65,7 @@ def _findings(study, result):
     from ..platforms.spectral import displacement_ratio_bound
 
     paper = study.paper
-    if study.platform_name == "two-unit":
+    if getattr(study.platform, "unit_per_direction", False):
         for d, direction in study.directions.items():
             p = paper.get("passive", {}).get(d)
             if not p or "rms_relative_displacement_m" not in p:
@@ -114,7 +114,7 @@ def _findings(study, result):
                 yield (f"mr {d}: our optimum command sits on the bound of the set's range "
                        f"({c.parameters['command']:g} {unit}), not at the paper's {p['command']:g} A: with the "
                        "discrete skyhook, more command lowers f_op in our model across the whole range.")
-    elif study.platform_name == "plate-3dof":
+    elif getattr(study.platform, "geometry", None) is not None:  # the plate
         from .definition import load_study
 
         two = load_study("two-unit").paper.get("total_values", {})

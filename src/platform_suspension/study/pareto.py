@@ -36,7 +36,7 @@ def front_objectives(study) -> tuple[str, str]:
 
 def _joint(study) -> bool:
     """Whether the study's platform optimises a suspension over all directions at once (the plate)."""
-    return study.platform_name != "two-unit"
+    return not getattr(study.platform, "unit_per_direction", False)
 
 
 @dataclass(frozen=True)

@@ -224,7 +224,7 @@ def damper_sizing(direction: str = "x", *, force_scales: Sequence[float] | None 
 
     t0 = time.perf_counter()
     study = load_study("two-unit" if study is None else study) if not isinstance(study, StudyDefinition) else study
-    if study.platform_name != "two-unit":
+    if not getattr(study.platform, "unit_per_direction", False):
         raise InputError(f"damper sizing sizes one unit of a two-unit study; {study.name!r} is a "
                          f"{study.platform_name} study: give a study with platform = \"two-unit\"")
     if direction not in study.directions:
