@@ -12,7 +12,7 @@ import numpy as np
 
 from .errors import InputError
 
-__all__ = ["finite_samples", "nonnegative_number", "positive_number", "sampling_rate"]
+__all__ = ["design_columns", "finite_samples", "nonnegative_number", "positive_number", "sampling_rate"]
 
 
 def finite_samples(signal, what: str = "signal") -> np.ndarray:
@@ -92,3 +92,53 @@ def positive_number(value, what: str, unit: str) -> float:
     if not math.isfinite(v) or v <= 0.0:
         raise InputError(f"{what} must be a positive number of {unit}, got {value!r}")
     return v
+
+
+def design_columns(designs, allowed, owner: str) -> tuple[dict[str, np.ndarray], int]:
+    """The candidates of a batch, ``{design variable: values}``, checked: known names, finite
+    1-D arrays of one length.
+
+    Parameters
+    ----------
+    designs : mapping of str to array_like
+    allowed : sequence of str
+        The design variables `owner` has.
+    owner : str
+        What has them (e.g. the model's class name), for the messages.
+
+    Returns
+    -------
+    columns : dict of str to numpy.ndarray
+    n : int
+        The number of candidates.
+
+    Raises
+    ------
+    InputError
+        Not a non-empty mapping, an unknown name, a value that is not a non-empty 1-D array of
+        numbers, unequal lengths, a non-finite value.
+    """
+    from collections.abc import Mapping
+
+    if not isinstance(designs, Mapping) or not designs:
+        raise InputError(f"designs must map design variable names to arrays, e.g. {{'{allowed[0]}': [...]}}")
+    columns: dict[str, np.ndarray] = {}
+    n = None
+    for name, values in designs.items():
+        if name not in allowed:
+            raise InputError(f"{owner} has no design variable {name!r}; its design variables are {', '.join(allowed)}")
+        try:
+            arr = np.asarray(values, dtype=float)
+        except (TypeError, ValueError):
+            raise InputError(f"design variable {name!r} must be an array of numbers") from None
+        if arr.ndim != 1 or arr.size == 0:
+            raise InputError(f"design variable {name!r} must be a non-empty 1-D array, got shape {arr.shape}")
+        if n is not None and arr.size != n:
+            raise InputError(f"design variable {name!r} has {arr.size} values, the others {n}; "
+                             "give one value per candidate each")
+        if not np.all(np.isfinite(arr)):
+            raise InputError(f"candidate {int(np.flatnonzero(~np.isfinite(arr))[0])}: {name} is not finite; "
+                             "give finite values")
+        n = arr.size
+        columns[name] = arr
+    return columns, int(n)

@@ -15,6 +15,7 @@ from typing import Mapping
 
 import numpy as np
 
+from .._validate import design_columns
 from ..errors import InputError, SimulationError
 from ..models import SPRINGS_PER_UNIT, SUSPENSION_TYPES, DamperModel
 from ..models.suspensions import CommandRangeWarning, command_range_notices_silenced
@@ -245,35 +246,6 @@ def simulate(suspension, mass, base, duration=None, *, start=0.0, substeps=None)
                             **histories)
 
 
-def _candidate_arrays(suspension, designs: Mapping) -> tuple[dict[str, np.ndarray], int]:
-    if not isinstance(designs, Mapping) or not designs:
-        raise InputError(
-            f"designs must map design variable names to arrays, e.g. {{'k': [...], '{suspension.design_variables[1]}': [...]}}"
-        )
-    allowed = suspension.design_variables
-    arrays: dict[str, np.ndarray] = {}
-    n = None
-    for name, values in designs.items():
-        if name not in allowed:
-            raise InputError(
-                f"{type(suspension).__name__} has no design variable {name!r}; its design variables are {', '.join(allowed)}"
-            )
-        try:
-            arr = np.asarray(values, dtype=float)
-        except (TypeError, ValueError):
-            raise InputError(f"design variable {name!r} must be an array of numbers") from None
-        if arr.ndim != 1 or arr.size == 0:
-            raise InputError(f"design variable {name!r} must be a non-empty 1-D array, got shape {arr.shape}")
-        if n is not None and arr.size != n:
-            raise InputError(f"design variable {name!r} has {arr.size} values, the others {n}; give one value per candidate each")
-        if not np.all(np.isfinite(arr)):
-            bad = int(np.flatnonzero(~np.isfinite(arr))[0])
-            raise InputError(f"candidate {bad}: {name} is not finite; give finite values")
-        n = arr.size
-        arrays[name] = arr
-    return arrays, int(n)
-
-
 def simulate_batch(suspension, designs, mass, base, duration=None, *, start=0.0, substeps=None,
                    weighting="Wd") -> BatchMetrics:
     """The study's metrics of many candidate designs of one suspension, in parallel.
@@ -336,7 +308,7 @@ def simulate_batch(suspension, designs, mass, base, duration=None, *, start=0.0,
     """
     damper_model_of(suspension)
     mass = _mass(mass)
-    arrays, n_cand = _candidate_arrays(suspension, designs)
+    arrays, n_cand = design_columns(designs, suspension.design_variables, type(suspension).__name__)
     window, fs, t0 = _base_window(base, start, duration)
     level_name = suspension.level_variable
     k = arrays.get("k", np.full(n_cand, float(suspension.k)))

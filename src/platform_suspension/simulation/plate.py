@@ -52,6 +52,7 @@ from typing import Mapping
 
 import numpy as np
 
+from .._validate import design_columns
 from ..errors import InputError
 from ..models import Passive, Skyhook
 from ..models.plate import (
@@ -388,24 +389,7 @@ def simulate_plate(suspension: PlateSuspension, base, duration=None, *, start=0.
 
 def _candidate_columns(suspension: PlateSuspension, designs: Mapping) -> dict[str, np.ndarray]:
     """The design variables' values per candidate, checked (names, shapes, physical values)."""
-    allowed = suspension.design_variables
-    if not isinstance(designs, Mapping) or not designs:
-        raise InputError(f"designs must map design variable names to arrays, e.g. {{'{allowed[0]}': [...]}}")
-    n = None
-    columns = {}
-    for name, values in designs.items():
-        if name not in allowed:
-            raise InputError(f"PlateSuspension has no design variable {name!r}; its design variables are {', '.join(allowed)}")
-        try:
-            arr = np.asarray(values, dtype=float)
-        except (TypeError, ValueError):
-            raise InputError(f"design variable {name!r} must be an array of numbers") from None
-        if arr.ndim != 1 or arr.size == 0 or (n is not None and arr.size != n):
-            raise InputError(f"design variable {name!r} must be a 1-D array of one value per candidate, got shape {arr.shape}")
-        if not np.all(np.isfinite(arr)):
-            raise InputError(f"candidate {int(np.flatnonzero(~np.isfinite(arr))[0])}: {name} is not finite; give finite values")
-        n = arr.size
-        columns[name] = arr
+    columns, n = design_columns(designs, suspension.design_variables, "PlateSuspension")
     for name, arr in columns.items():
         variable, axis = name.rsplit("_", 1)
         unit = getattr(suspension, axis)
