@@ -12,7 +12,7 @@ import numpy as np
 
 from .errors import InputError
 
-__all__ = ["design_columns", "finite_samples", "nonnegative_number", "positive_number", "sampling_rate"]
+__all__ = ["design_columns", "finite_samples", "substep_count", "nonnegative_number", "positive_number", "sampling_rate"]
 
 
 def finite_samples(signal, what: str = "signal") -> np.ndarray:
@@ -92,6 +92,19 @@ def positive_number(value, what: str, unit: str) -> float:
     if not math.isfinite(v) or v <= 0.0:
         raise InputError(f"{what} must be a positive number of {unit}, got {value!r}")
     return v
+
+
+def substep_count(substeps) -> int:
+    """`substeps` (integration sub-steps per sample interval) as an int, checked to be whole and >= 1.
+
+    Raises
+    ------
+    InputError
+        Not a whole number, or below 1.
+    """
+    if isinstance(substeps, bool) or not isinstance(substeps, (int, np.integer)) or substeps < 1:
+        raise InputError(f"substeps must be a whole number >= 1, got {substeps!r}")
+    return int(substeps)
 
 
 def design_columns(designs, allowed, owner: str) -> tuple[dict[str, np.ndarray], int]:

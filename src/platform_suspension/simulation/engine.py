@@ -15,7 +15,7 @@ from typing import Mapping
 
 import numpy as np
 
-from .._validate import design_columns
+from .._validate import design_columns, substep_count
 from ..errors import InputError, SimulationError
 from ..models import SPRINGS_PER_UNIT, SUSPENSION_TYPES, DamperModel
 from ..models.suspensions import CommandRangeWarning, command_range_notices_silenced
@@ -147,11 +147,7 @@ def default_substeps(suspension, mass: float, fs: float, level=None) -> int:
 
 
 def _substeps(substeps, suspension, mass, fs, level=None) -> int:
-    if substeps is None:
-        return default_substeps(suspension, mass, fs, level)
-    if isinstance(substeps, bool) or not isinstance(substeps, (int, np.integer)) or substeps < 1:
-        raise InputError(f"substeps must be a whole number >= 1, got {substeps!r}")
-    return int(substeps)
+    return default_substeps(suspension, mass, fs, level) if substeps is None else substep_count(substeps)
 
 
 def _base_window(base, start, duration):

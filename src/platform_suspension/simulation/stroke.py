@@ -45,6 +45,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._validate import substep_count
 from ..errors import InputError
 from ..models.bouc_wen import bouc_wen_vector
 from ..models.lugre import lugre_vector
@@ -300,11 +301,7 @@ def damper_force_response(damper, displacement, velocity, command, fs, *, force_
     scale = float(force_scale)
     if not (math.isfinite(scale) and scale > 0):
         raise InputError(f"force_scale must be > 0, got {force_scale!r}; give a positive factor")
-    if substeps is None:
-        substeps = default_stroke_substeps(fs)
-    if isinstance(substeps, bool) or int(substeps) != substeps or int(substeps) < 1:
-        raise InputError(f"substeps must be a whole number >= 1, got {substeps!r}")
-    substeps = int(substeps)
+    substeps = default_stroke_substeps(fs) if substeps is None else substep_count(substeps)
     eta = set_eta if eta is None else float(eta)
     delay = set_delay if delay is None else float(delay)
     if not (eta >= 0):

@@ -16,6 +16,7 @@ from typing import Mapping
 
 import numpy as np
 
+from .._validate import substep_count
 from ..errors import InputError, SimulationError
 from ..models import end_stop
 from ..models.damper_model import GENERIC, PARAMETER_VECTOR_SIZE
@@ -179,11 +180,7 @@ def base_motion(structure: Structure, record, start_s: float, duration_s: float 
 
 
 def _substeps(structure, fs, substeps) -> int:
-    if substeps is None:
-        return default_substeps(structure, fs)
-    if isinstance(substeps, bool) or not isinstance(substeps, (int, np.integer)) or substeps < 1:
-        raise InputError(f"substeps must be a whole number >= 1, got {substeps!r}")
-    return int(substeps)
+    return default_substeps(structure, fs) if substeps is None else substep_count(substeps)
 
 
 def simulate_structure(structure: Structure, record, duration_s: float | None = None, *, start_s: float = 0.0,
