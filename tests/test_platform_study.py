@@ -43,10 +43,11 @@ def _run(argv, capsys):
 
 
 def test_simulate_platform_writes_outputs_and_elements(tmp_path, capsys):
-    path = tmp_path / "seat.json"
+    path = tmp_path / "seat[final].json"  # brackets in a path are printed as they are (not console markup)
     code, out, err = _run(["simulate", "--platform", "seat", "--param", "suspension_damper.c=1200",
                            "--param", "end_stops.gap=0.002", "--duration", "10", "--json", str(path)], capsys)
     assert code == 0, err
+    assert "seat[final].json" in "".join(out.split())
     doc = json.loads(path.read_text())
     seat = load_platform("seat").with_values({"suspension_damper.c": 1200.0, "end_stops.gap": 0.002})
     ref = simulate_structure(seat, default_record(), 10.0, start_s=10.0).metrics()

@@ -112,6 +112,8 @@ def test_printed_table_states_the_reference_of_the_displacement(full):
     _, out = full
     assert "Table 1" in out and "static equilibrium" in out and "a little uncomfortable" in out
     assert "100 (1 - a_w / a_w,passive)" in " ".join(out.split())  # the caption wraps at the table's width
+    # The caption is text, not markup: a study file's key in brackets is printed as it is written.
+    assert "([directions.x] stroke_m)" in " ".join(out.split())
 
 
 def test_same_seed_gives_the_same_json_bit_for_bit(small_study, tmp_path, capsys):

@@ -138,7 +138,7 @@ def info(record: Path | None, fs: float | None, units: str | None, columns: str 
     )
     d_start, d_duration = default_window(rec)
     console.print(f"window shown: {w_start:g}-{w_start + w_duration:g} s ({w_duration:g} s); default simulation "
-                  f"window of this record: {d_start:g}-{d_start + d_duration:g} s ({d_duration:g} s)")
+                  f"window of this record: {d_start:g}-{d_start + d_duration:g} s ({d_duration:g} s)", markup=False)
     if "model" in rec.metadata:
         console.print(f"synthetic model {escape(str(rec.metadata['model']))}, seed {rec.metadata.get('seed')}, "
                       f"parameters {escape(str(rec.metadata.get('status', '')))}")

@@ -111,7 +111,7 @@ def evaluate(source, suspension, study_path, fs, units, columns, highpass_hz, st
                                 strict=strict, scheduler=sched, progress=bar)
     console = stdout_console(highlight=False, soft_wrap=True)
     design = ", ".join(f"{k} = {v:g}" for k, v in values.items())
-    console.print(f"{suspension} ({design}): {len({r.record for r in result.rows})} of {len(files)} records evaluated")
+    console.print(f"{suspension} ({design}): {len({r.record for r in result.rows})} of {len(files)} records evaluated", markup=False)
     print_skipped(console, result.skipped)
     if result.rows:
         table = Table(show_header=True, header_style="bold")
@@ -124,7 +124,7 @@ def evaluate(source, suspension, study_path, fs, units, columns, highpass_hz, st
     data = with_provenance(result.to_dict(), study=study, records=result.sources)
     if json_path is not None:
         write_json_atomic(json_path, data)
-        console.print(f"wrote {json_path}")
+        console.print(f"wrote {json_path}", markup=False)
     if out_dir is not None:
         from ..report.figures import save_figure
 
@@ -133,7 +133,7 @@ def evaluate(source, suspension, study_path, fs, units, columns, highpass_hz, st
             write_text_atomic(tmp / "fleet.csv", rows_csv(data["rows"]))
             if result.rows:
                 save_figure(plot_fleet(result), tmp / "fleet.png")
-        console.print(f"wrote {out_dir}")
+        console.print(f"wrote {out_dir}", markup=False)
 
 
 def rows_csv(rows) -> str:
@@ -187,7 +187,7 @@ def optimise(source, suspension, study_path, fs, units, columns, highpass_hz, st
     data = with_provenance(result.to_dict(), study=study, records=result.sources)
     console = stdout_console(highlight=False, soft_wrap=True)
     design = ", ".join(f"{k} = {v:.6g}" for k, v in result.parameters.items())
-    console.print(f"{suspension} {direction}, Eq. 27 on the {aggregate_by} of {len(result.rows)} records: {design}")
+    console.print(f"{suspension} {direction}, Eq. 27 on the {aggregate_by} of {len(result.rows)} records: {design}", markup=False)
     print_skipped(console, result.skipped)
     table = Table(show_header=True, header_style="bold")
     for col in ("record", "a_w [m/s^2]", "travel [mm]", "floor a_w [m/s^2]"):
@@ -202,7 +202,7 @@ def optimise(source, suspension, study_path, fs, units, columns, highpass_hz, st
     print_warnings(console, result.warnings)
     if json_path is not None:
         write_json_atomic(json_path, data)
-        console.print(f"wrote {json_path}")
+        console.print(f"wrote {json_path}", markup=False)
     if out_dir is not None:
         with atomic_dir(out_dir) as tmp:
             write_json_atomic(tmp / "fleet_optimum.json", data)
@@ -210,4 +210,4 @@ def optimise(source, suspension, study_path, fs, units, columns, highpass_hz, st
             save_figure(plot_fleet(result, title=f"{len(result.rows)} records, the {suspension} {direction} design "
                                                  f"Eq. 27 finds for their {aggregate_by}"),
                         tmp / "fleet_optimum.png")
-        console.print(f"wrote {out_dir}")
+        console.print(f"wrote {out_dir}", markup=False)

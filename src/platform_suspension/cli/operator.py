@@ -74,9 +74,9 @@ def operator(record, fs, units, columns, start, duration, platform_study, platfo
     console = stdout_console(highlight=False, soft_wrap=True)
     for c in result.platform:
         console.print(f"platform {c.direction}: {c.suspension} ({c.model}) "
-                      + ", ".join(f"{k} = {v:.4g}" for k, v in c.parameters.items()))
+                      + ", ".join(f"{k} = {v:.4g}" for k, v in c.parameters.items()), markup=False)
     console.print(f"seat: {result.seat.suspension} ({result.seat.model}) "
-                  + ", ".join(f"{k} = {v:.4g}" for k, v in result.seat.parameters.items()))
+                  + ", ".join(f"{k} = {v:.4g}" for k, v in result.seat.parameters.items()), markup=False)
     console.print(operator_table(result), soft_wrap=False)
     for path in written:
-        console.print(f"wrote {path}")
+        console.print(f"wrote {path}", markup=False)

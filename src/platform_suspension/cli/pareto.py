@@ -109,16 +109,16 @@ def pareto(suspension, direction, study_path, excitation, fs, units, columns, st
     console = stdout_console(highlight=False, soft_wrap=True)
     console.print(f"Pareto fronts, {where}, {label}: window {study.window_start_s:g} s + "
                   f"{study.integration_time_s:g} s, {removal_note(record.highpass_hz)}, "
-                  f"NSGA-II {population} x {generations}, seed {seed}")
+                  f"NSGA-II {population} x {generations}, seed {seed}", markup=False)
     for name, cf in fronts.items():
         if cf.stroke_m is None:
-            console.print(f"note: {name}: no stroke given: the front's travel is not limited")
+            console.print(f"note: {name}: no stroke given: the front's travel is not limited", markup=False)
         elif not cf.front.feasible:
             console.print(f"warning: {name}: no design of the intervals keeps the peak travel within half the stroke "
-                          f"({0.5 * cf.stroke_m:g} m of {cf.stroke_m:g} m); the front is the least infeasible design")
+                          f"({0.5 * cf.stroke_m:g} m of {cf.stroke_m:g} m); the front is the least infeasible design", markup=False)
         else:
             console.print(f"{name}: every design of the front keeps its peak travel within half the stroke "
-                          f"({0.5 * cf.stroke_m:g} m of {cf.stroke_m:g} m; constrained NSGA-II)")
+                          f"({0.5 * cf.stroke_m:g} m of {cf.stroke_m:g} m; constrained NSGA-II)", markup=False)
     table = Table(show_header=True, header_style="bold")
     comfort = "a_w [m/s^2]" if direction is not None or isinstance(study.platform, FilePlatform) else "a_V [m/s^2]"
     for col in ("suspension", "points", "travel [mm]", comfort, "hypervolume", "reference point"):
@@ -132,7 +132,7 @@ def pareto(suspension, direction, study_path, excitation, fs, units, columns, st
     console.print(table, soft_wrap=False)
     if json_path is not None:
         write_json_atomic(json_path, data)
-        console.print(f"wrote {json_path}")
+        console.print(f"wrote {json_path}", markup=False)
     if out_dir is not None:
         from ..report.figures import save_figure
         from ..report.tradeoff import plot_fronts
@@ -140,4 +140,4 @@ def pareto(suspension, direction, study_path, excitation, fs, units, columns, st
         with atomic_dir(out_dir) as tmp:
             write_json_atomic(tmp / f"pareto_{tag}.json", data)
             save_figure(plot_fronts(fronts, direction), tmp / f"pareto_{tag}.png")
-        console.print(f"wrote {out_dir}/pareto_{tag}.json, pareto_{tag}.png")
+        console.print(f"wrote {out_dir}/pareto_{tag}.json, pareto_{tag}.png", markup=False)

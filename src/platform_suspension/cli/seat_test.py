@@ -106,6 +106,6 @@ def seat_test(platform, params, output, classes, duration, seed, json_path) -> N
     console.print(table, soft_wrap=False)
     hits = [n for n, r in rows.items() if sum(r["end_stop_contacts"].values())]
     if hits:
-        console.print(f"warning: the design reaches its end stops on {', '.join(hits)}: its stroke is used up there")
+        console.print(f"warning: the design reaches its end stops on {', '.join(hits)}: its stroke is used up there", markup=False)
     if json_path is not None:
-        console.print(f"wrote {json_path}")
+        console.print(f"wrote {json_path}", markup=False)

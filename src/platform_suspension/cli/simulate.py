@@ -232,4 +232,4 @@ def simulate(kind, platform, direction, params, mass, parameter_set, excitation,
     for note in notes:
         console.print(f"note: {escape(note)}")
     if json_path is not None:
-        console.print(f"wrote {json_path}")
+        console.print(f"wrote {json_path}", markup=False)

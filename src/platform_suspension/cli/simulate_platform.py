@@ -178,4 +178,4 @@ def simulate_platform(platform, params, excitation, fs, units, columns, start, d
     for note in notes:
         console.print(f"note: {escape(note)}")
     for path in written:
-        console.print(f"wrote {path}")
+        console.print(f"wrote {path}", markup=False)

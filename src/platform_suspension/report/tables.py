@@ -93,7 +93,7 @@ def print_report(result, console=None) -> None:
         caption += f" {note[0].upper()}{note[1:]}."
     table = Table(title=f"Table 1 ({result.variant}): optimised suspensions, T = {result.integration_time_s:g} s, "
                         f"w = {result.weight:g}, optimiser seed {result.seed}",
-                  caption=caption, caption_justify="left")
+                  caption=escape(caption), caption_justify="left")
     table.add_column("suspension")
     table.add_column("dir.")
     sub = "\n[dim](paper)[/dim]" if paper is not None else ""
@@ -277,6 +277,7 @@ def _worse(case) -> bool:
 def platform_tables(result) -> tuple:
     """Rich tables printed after Table 1: the plate's own quantities and a comparison."""
     from rich.markup import escape
+    from rich.markup import escape
     from rich.table import Table
 
     tables = []
@@ -285,7 +286,7 @@ def platform_tables(result) -> tuple:
         note = result.notes[0] if result.notes else ""
         t = Table(title=f"3-DOF plate: {g.mass:g} kg, J = {g.yaw_inertia:.2f} kg m^2, centre of mass "
                         f"({1e3 * g.com[0]:.0f}, {1e3 * g.com[1]:.0f}) mm from the plate centre",
-                  caption=f"Optimised jointly: {note}.", caption_justify="left")
+                  caption=escape(f"Optimised jointly: {note}."), caption_justify="left")
         t.add_column("suspension")
         for header in ("a_V [m/s^2]", "rms travel [mm]", "yaw rms [mrad]", "natural frequencies [Hz]"):
             t.add_column(escape(header), justify="right")
@@ -305,7 +306,7 @@ def comparison_table(comparison):
     from rich.table import Table
 
     a, b = comparison.names
-    t = Table(title=f"{a} vs {b} (optimised, same excitation and intervals)", caption=comparison.note,
+    t = Table(title=f"{a} vs {b} (optimised, same excitation and intervals)", caption=escape(comparison.note),
               caption_justify="left")
     t.add_column("suspension")
     for header in (f"a_V {a} [m/s^2]", f"a_V {b} [m/s^2]", "change [%]", f"travel {a} [mm]",
