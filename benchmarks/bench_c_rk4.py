@@ -7,9 +7,13 @@ by classical RK4 on every state, the hysteretic variable z included, with the ba
 interpolated linearly and the law held over each step: what one would write by hand. Its step is
 halved from one sample until the run stays finite and its weighted RMS acceleration is within
 1 % of a run at half that step (the coarsest stable step). The script prints both CPU times (the C
-program's own integration loop; ours a whole ``simulate`` call), the ratio, and the two a_w.
+program's own integration loop; ours a whole ``simulate`` call), the ratio, and the two a_w; then
+the CPU time per design of a batch of `--designs` such designs (``simulate_batch``, the design's
+stiffness varied by +-10 %, all threads' CPU time over the designs) against the same C run.
 
-    python benchmarks/bench_c_rk4.py [--duration 20] [--start 10]
+    python benchmarks/bench_c_rk4.py [--duration 20] [--start 10] [--designs 64]
+
+Targets: a single run at most 1.0 x the C run's CPU time, a design in a batch at most 1.2 x.
 """
 
 from __future__ import annotations
@@ -100,6 +104,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--duration", type=float, default=20.0)
     parser.add_argument("--start", type=float, default=10.0)
+    parser.add_argument("--designs", type=int, default=64, help="designs of the batch (default 64)")
     args = parser.parse_args()
     os.environ.setdefault("NUMBA_CACHE_DIR", os.path.join(os.path.dirname(__file__), "..", ".numba_cache"))
     compiler = shutil.which("cc") or shutil.which("gcc")
@@ -109,6 +114,7 @@ def main() -> None:
     import numpy as np
 
     from platform_suspension import simulate
+    from platform_suspension.simulation import simulate_batch
     from platform_suspension.iso2631 import weighted_rms
     from platform_suspension.models import MRBoucWen
     from platform_suspension.study import default_record
@@ -124,6 +130,9 @@ def main() -> None:
     simulate(design, mass, base)  # compile or load the kernel
     best = min(_cpu(lambda: simulate(design, mass, base)) for _ in range(10))
     ours = simulate(design, mass, base).metrics().weighted_rms_acceleration
+    designs = {"k": design.k * np.linspace(0.9, 1.1, args.designs), "command": np.full(args.designs, design.command)}
+    simulate_batch(design, designs, mass, base)  # compile or load the kernel
+    per_design = min(_cpu(lambda: simulate_batch(design, designs, mass, base)) for _ in range(3)) / args.designs
 
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
@@ -166,6 +175,8 @@ def main() -> None:
     print(f"  naive C RK4: {substeps} sub-steps per sample (coarsest stable within 1 %), {1e3 * c_time:.2f} ms CPU "
           f"of its integration loop, a_w {previous:.4f} m/s^2")
     print(f"  ratio scheme / C: {best / c_time:.2f} (target <= 1.0)")
+    print(f"  batch of {args.designs} (simulate_batch): {1e3 * per_design:.2f} ms CPU per design, "
+          f"ratio batch design / C: {per_design / c_time:.2f} (target <= 1.2)")
 
 
 def _cpu(fn) -> float:
