@@ -227,12 +227,8 @@ def simulate(suspension, mass, base, duration=None, *, start=0.0, substeps=None)
     rd = run.relative_velocities[0]
     command = run.element_command[0] if run.scheme_elements else np.zeros_like(r)
     base_u = np.array(window.displacement, dtype=float)
-    # The base velocity the scheme integrates (and a skyhook law measures): the exact integral of
-    # the acceleration's first-order hold from the first sample's velocity.
-    a, period = window.acceleration, 1.0 / fs
-    base_v = np.cumsum(np.concatenate((window.velocity[:1], 0.5 * period * (a[:-1] + a[1:]))))
     p = np.array(suspension.parameter_vector(), dtype=float)
-    histories = dict(displacement=base_u + r, velocity=base_v + rd, relative_displacement=r,
+    histories = dict(displacement=base_u + r, velocity=run.base_velocity[0] + rd, relative_displacement=r,
                      relative_velocity=rd, acceleration=run.output_acceleration[0], damper_force=run.force("damper"),
                      command=command, base_displacement=base_u, time=run.time)
     for h in histories.values():

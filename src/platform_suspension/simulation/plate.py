@@ -334,7 +334,7 @@ def simulate_plate(suspension: PlateSuspension, base, duration=None, *, start=0.
     ----------
     .. [1] The study, Eq. 1-26, SPEC 7.
     """
-    from .structure_run import base_motion, simulate_structure
+    from .structure_run import simulate_structure
 
     structure = plate_structure(suspension)
     record, windows, t0 = plate_record(base, start, duration)
@@ -342,12 +342,8 @@ def simulate_plate(suspension: PlateSuspension, base, duration=None, *, start=0.
         with_yaw = dataclasses.replace(structure, outputs=structure.outputs + (_YAW_OUTPUT,))
         run = simulate_structure(with_yaw, record, duration, start_s=start, substeps=substeps)
         eq = _static_equilibrium(structure, run.substeps, run.fs)
-    _, vel0, fs = base_motion(structure, record, start, duration)
-    # The floor's velocity as the scheme's damper laws read it: the exact integral of the
-    # acceleration's first-order hold from the window's first velocity.
-    acc = run.base_acceleration
-    steps = np.cumsum(0.5 / fs * (acc[:, 1:] + acc[:, :-1]), axis=1)
-    base_velocity = vel0[:, np.newaxis] + np.hstack([np.zeros((acc.shape[0], 1)), steps])
+    fs = run.fs
+    base_velocity = run.base_velocity  # as the scheme's damper laws read it
     base_displacement = np.array([w.displacement for w in windows])
     r, rd = run.relative_coordinates, run.relative_velocities
     # The seat acceleration resolved in the plate's axes, turned by the yaw at the sample.

@@ -97,6 +97,8 @@ class StructureRun:
         Sub-steps per sample interval.
     base_acceleration : (m, N) array
         The base's accelerations it was driven with [m/s^2].
+    base_velocity0 : (m,) array
+        The base's velocity at the first sample [m/s].
     relative_coordinates : (n, N) array
         Coordinates relative to the base about the static equilibrium [m, rad].
     relative_velocities : (n, N) array
@@ -120,6 +122,7 @@ class StructureRun:
     start_s: float
     substeps: int
     base_acceleration: np.ndarray = field(repr=False)
+    base_velocity0: np.ndarray = field(repr=False)
     relative_coordinates: np.ndarray = field(repr=False)
     relative_velocities: np.ndarray = field(repr=False)
     output_acceleration: np.ndarray = field(repr=False)
@@ -132,7 +135,7 @@ class StructureRun:
     element_internal: np.ndarray = field(default=None, repr=False)
 
     def __post_init__(self) -> None:
-        for name in ("base_acceleration", "relative_coordinates", "relative_velocities", "output_acceleration", "output_travel",
+        for name in ("base_acceleration", "base_velocity0", "relative_coordinates", "relative_velocities", "output_acceleration", "output_travel",
                      "element_deflection", "element_force", "element_command", "element_stats",
                      "element_internal"):
             object.__setattr__(self, name, _frozen(getattr(self, name)))
@@ -141,6 +144,15 @@ class StructureRun:
     def time(self) -> np.ndarray:
         """Sample times in the record [s]."""
         return self.start_s + np.arange(self.output_acceleration.shape[1]) / self.fs
+
+    @property
+    def base_velocity(self) -> np.ndarray:
+        """The base's velocity at the samples [m/s], as the scheme integrates it (and a skyhook
+        law measures it): the exact integral of the acceleration's first-order hold from the
+        first sample's velocity, summed sample by sample as the scheme sums it."""
+        a = self.base_acceleration
+        steps = 0.5 * (1.0 / self.fs) * (a[:, :-1] + a[:, 1:])
+        return np.cumsum(np.concatenate((self.base_velocity0[:, np.newaxis], steps), axis=1), axis=1)
 
     def acceleration(self, output: str) -> np.ndarray:
         """An output's absolute acceleration [m/s^2]."""

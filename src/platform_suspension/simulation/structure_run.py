@@ -226,8 +226,7 @@ def run_on_base(structure: Structure, base_acceleration, base_velocity0, fs: flo
     """
     from .scheme import STATUS_OK
 
-    acc = np.ascontiguousarray(np.asarray(base_acceleration, dtype=float).reshape(len(structure.base), -1))
-    vel0 = np.asarray(base_velocity0, dtype=float).reshape(len(structure.base))
+    acc, vel0 = _base_arrays(structure, base_acceleration, base_velocity0)
     n_steps = _substeps(structure, fs, substeps)
     a = structure_arrays(structure, 1.0 / (fs * n_steps))
     status, index, rows, acc_out, element_stats = _stored_run(a, acc, vel0, np.zeros((0, 0)), fs, n_steps)
@@ -236,10 +235,17 @@ def run_on_base(structure: Structure, base_acceleration, base_velocity0, fs: flo
     no_travel = len(structure.outputs)
     return StructureRun(
         structure=structure, fs=fs, start_s=float(start_s), substeps=n_steps, base_acceleration=acc,
+        base_velocity0=vel0,
         relative_coordinates=rows["r"], relative_velocities=rows["rd"], output_acceleration=acc_out,
         output_travel=rows["travel"][:no_travel], element_deflection=rows["travel"][no_travel:],
         scheme_elements=a.scheme_elements, element_force=rows["force"], element_command=rows["command"],
         element_stats=element_stats, element_internal=rows["internal"])
+
+
+def _base_arrays(structure: Structure, base_acceleration, base_velocity0):
+    """The base's accelerations (m, N) and first velocities (m,) as the scheme reads them."""
+    acc = np.ascontiguousarray(np.asarray(base_acceleration, dtype=float).reshape(len(structure.base), -1))
+    return acc, np.asarray(base_velocity0, dtype=float).reshape(len(structure.base))
 
 
 def diverged_message(label: str, t: float, substeps: int) -> str:
@@ -416,8 +422,7 @@ def batch_on_base(structure: Structure, designs: Mapping, base_acceleration, bas
     """Many designs driven by given base accelerations (:func:`simulate_structure_batch` without
     the record; the base's arrays as :func:`run_on_base` takes them)."""
     columns, nd = _design_columns(structure, designs)
-    acc = np.ascontiguousarray(np.asarray(base_acceleration, dtype=float).reshape(len(structure.base), -1))
-    vel0 = np.asarray(base_velocity0, dtype=float).reshape(len(structure.base))
+    acc, vel0 = _base_arrays(structure, base_acceleration, base_velocity0)
     N = acc.shape[1]
     if substeps is None:
         fastest = {k: (float(v.max()) if k.endswith((".k", ".c", ".c_sky")) else float(v[np.argmax(v)]))
