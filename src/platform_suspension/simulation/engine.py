@@ -355,19 +355,13 @@ def _candidate_label(suspension, level_name: str, k: float, level: float) -> str
 
 
 def damper_test_structure(damper, command: float):
-    """One damper between a rod and a fixed base as a platform (its stroke the coordinate)."""
-    from ..models import SUSPENSION_TYPES
-    from .structure import Element, Output, Structure
-
-    name = next((key for key, cls in SUSPENSION_TYPES.items() if type(damper) is cls), None)
-    if name is None:  # a DamperSuspension: its model and parameters
-        values = {"model": damper.model, "level": command, "parameters": damper.parameters}
-    else:
-        values = {"model": name, "command": command, "parameter_set": damper.parameter_set,
-                  "force_scale": damper.force_scale}
+    """One damper between a rod and a fixed base as a platform (its stroke the coordinate), at
+    `command` (:func:`damper_element` of the design at that level; a test runs it without lag
+    or delay)."""
     row = {"stroke": 1.0, "x": -1.0}
-    return Structure("damper test", ("stroke",), [[1.0]], ("x",), (Element("damper", "damper", row, values),),
-                     (Output("rod", {"stroke": 1.0}, "x"),))
+    with command_range_notices_silenced():  # the test's command is the caller's to warn of
+        element = damper_element(damper.replace(**{damper.level_variable: command}), row, count=1)
+    return Structure("damper test", ("stroke",), [[1.0]], ("x",), (element,), (Output("rod", {"stroke": 1.0}, "x"),))
 
 
 def stroke_response(damper, displacement, velocity, fs, *, command=None, substeps=None) -> StrokeResponse:
