@@ -326,7 +326,7 @@ def sizing(study_file, direction, json_path, out_dir, seed, generations, scales,
     force_scales = _floats(scales, "--scales")
     off_state_factors = _floats(off_state, "--off-state")
     delays = _floats(delays_ms, "--delays-ms")
-    study = load_study(study_file) if study_file is not None else load_study("two-unit")
+    study = load_study(study_file)  # default: the packaged two-unit paper study
     directions = [direction] if direction is not None else (
         ["x"] if study_file is None else _sized_directions(study))
     stem = "damper_sizing" if study_file is None else f"{study.name}_damper_sizing"

@@ -10,6 +10,7 @@ from ..errors import InputError
 from .options import highpass_option, interval_option, parse_intervals, record_options, window_options
 from .outputs import run_and_report
 
+#: The paper's packaged studies, and both with their comparison; the first is the default.
 _VARIANTS = ("two-unit", "plate-3dof", "all")
 
 
@@ -22,7 +23,7 @@ _VARIANTS = ("two-unit", "plate-3dof", "all")
               help="Optimiser seed; the same seed gives bit-identical results.")
 @click.option("--excitation", "excitation_file", type=click.Path(dir_okay=False, path_type=Path), default=None,
               help="Measured record to use instead of the embedded synthetic cabin record (CSV, .mat, .npz, .npy).")
-@click.option("--variant", type=click.Choice(_VARIANTS), default="two-unit", show_default=True,
+@click.option("--variant", type=click.Choice(_VARIANTS), default=_VARIANTS[0], show_default=True,
               help="The paper's study: the two-unit platform, the 3-DOF plate, or both with their comparison.")
 @click.option("--study", "study_file", type=click.Path(dir_okay=False, path_type=Path), default=None,
               help="A study file to run instead of the packaged one (same as `study run FILE`).")
@@ -62,11 +63,11 @@ def reproduce(out_dir, json_file, seed, excitation_file, fs, units, columns, sta
                              "or drop them")
 
     if study_file is not None:
-        if variant != "two-unit":
+        if variant != _VARIANTS[0]:
             raise InputError("--study runs that file alone; drop --variant or --study")
         studies = [load_study(study_file)]
     elif variant == "all":
-        studies = [load_study("two-unit"), load_study("plate-3dof")]
+        studies = [load_study(name) for name in _VARIANTS if name != "all"]
     else:
         studies = [load_study(variant)]
     run_and_report(studies, record=record, out_dir=out_dir, json_file=json_file, seed=seed,

@@ -27,7 +27,7 @@ from .plate import PlateEvaluation, PlatePlatform, direction_view
 from .two_unit import TwoUnitEvaluation, TwoUnitPlatform
 
 #: Platform name (the study file's ``[study] platform``) -> platform class.
-PLATFORMS = {"two-unit": TwoUnitPlatform, "plate-3dof": PlatePlatform}
+PLATFORMS = {platform.name: platform for platform in (TwoUnitPlatform, PlatePlatform)}
 
 __all__ = [
     "CaseOutcome", "Direction", "FilePlatform", "History", "MODEL_VARIABLES", "MR_MODELS", "OBJECTIVES", "OptimisationUnit",
