@@ -1,5 +1,6 @@
 """The compiled kernels' cache: one folder per version of the sources they are compiled from."""
 
+import json
 import shutil
 import subprocess
 import sys
@@ -34,13 +35,43 @@ def test_an_edit_of_a_compiled_source_names_a_new_folder_and_no_other_edit_does(
     assert sources_digest.__wrapped__(root) not in (before, edited)
 
 
-def test_the_element_scheme_caches_in_this_versions_folder():
-    code = ("from platform_suspension.simulation.structure_run import compile_kernels\n"
-            "from platform_suspension._compiled import cache_folder\n"
-            "compile_kernels()\n"
-            "print(cache_folder())")
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    folder = Path(out.stdout.strip())
+#: After the kernels `make kernels` compiles, a run of every kind (a unit and its batch, MR and
+#: passive; the plate and its batches; a platform file; a damper test on read-only arrays) and
+#: the number of compiled forms of each kernel: one each, or the first run compiles anew.
+_EVERY_RUN = """
+import json
+import numpy as np
+from platform_suspension.simulation.structure_run import compile_kernels, simulate_structure
+from platform_suspension._compiled import cache_folder
+from platform_suspension.simulation import scheme, linear, simulate, simulate_batch, stroke_response
+from platform_suspension.simulation.plate import simulate_plate, simulate_plate_batch
+from platform_suspension.models import MRBoucWen, Passive, Skyhook
+from platform_suspension.models.plate import PlateSuspension
+from platform_suspension.platforms.files import load_platform
+from platform_suspension.excitation import excavator_cabin
+compile_kernels()
+r = excavator_cabin()
+x = r.axis("x")
+simulate(MRBoucWen(4000.0, 1.0), 220.0, x, 0.5, start=10.0)
+simulate_batch(MRBoucWen(4000.0, 1.0), {"k": np.array([4000.0, 5000.0])}, 220.0, x, 0.5, start=10.0)
+simulate_batch(Passive(4000.0, 1000.0), {"k": np.array([4000.0, 5000.0])}, 220.0, x, 0.5, start=10.0)
+plate = PlateSuspension(x=Skyhook(4000.0, 1000.0), y=Skyhook(4000.0, 1000.0))
+simulate_plate(plate, r, 0.5, start=10.0)
+simulate_plate_batch(plate, {"k_x": np.array([4000.0, 5000.0])}, r, 0.5, start=10.0)
+simulate_structure(load_platform("unit"), r, 0.5, start_s=10.0)
+stroke = 0.01 * np.sin(np.arange(200) / 20.0)
+stroke.setflags(write=False)
+stroke_response(MRBoucWen(4000.0, 1.0), stroke, stroke, 1000.0)
+print(json.dumps({"folder": cache_folder(), "forms": {k.__name__: len(k.signatures) for k in
+                  (scheme.integrate, scheme.integrate_batch, linear.run_linear)}}))
+"""
+
+
+def test_the_element_scheme_caches_in_this_versions_folder_and_every_run_finds_its_form():
+    out = subprocess.run([sys.executable, "-c", _EVERY_RUN], capture_output=True, text=True, check=True)
+    result = json.loads(out.stdout.strip().splitlines()[-1])
+    folder = Path(result["folder"])
     assert folder.name == f"platform_suspension-{sources_digest()[:16]}"
     for kernel in ("scheme.integrate", "scheme.integrate_batch", "linear.run_linear"):
         assert list(folder.rglob(f"{kernel}-*.nbi")), f"{kernel} is not cached there"
+    assert result["forms"] == {"integrate": 1, "integrate_batch": 1, "run_linear": 1}

@@ -243,9 +243,10 @@ def run_on_base(structure: Structure, base_acceleration, base_velocity0, fs: flo
 
 
 def _base_arrays(structure: Structure, base_acceleration, base_velocity0):
-    """The base's accelerations (m, N) and first velocities (m,) as the scheme reads them."""
-    acc = np.ascontiguousarray(np.asarray(base_acceleration, dtype=float).reshape(len(structure.base), -1))
-    return acc, np.asarray(base_velocity0, dtype=float).reshape(len(structure.base))
+    """The base's accelerations (m, N) and first velocities (m,) as the scheme reads them: writable
+    copies, since numba compiles a kernel anew for read-only arrays (a record's are frozen)."""
+    acc = np.array(base_acceleration, dtype=float, order="C").reshape(len(structure.base), -1)
+    return acc, np.array(base_velocity0, dtype=float).reshape(len(structure.base))
 
 
 def diverged_message(label: str, t: float, substeps: int) -> str:
@@ -268,7 +269,7 @@ def _stored_run(a: StructureArrays, base_acc, base_vel0, imposed, fs: float, sub
     hist = np.zeros((sum(sizes.values()), N))
     acc_out = np.zeros((no, N))
     element_stats = np.zeros((ne, 4))
-    history = np.zeros(1) if history is None else np.ascontiguousarray(history, dtype=float)
+    history = np.zeros(1) if history is None else np.array(history, dtype=float, order="C")  # writable: one form
     status, index = run_kernel(integrate, (a.AK, a.AC, a.E, a.F, a.G, a.S, a.SE, a.O, a.OE, a.D, a.EI, a.ER, a.P,
                                            base_acc, base_vel0, imposed, history, float(history_shift), float(fs),
                                            int(substeps), True, acc_out, np.zeros((nt, 2)), element_stats, hist),
