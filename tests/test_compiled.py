@@ -75,3 +75,18 @@ def test_the_element_scheme_caches_in_this_versions_folder_and_every_run_finds_i
     for kernel in ("scheme.integrate", "scheme.integrate_batch", "linear.run_linear"):
         assert list(folder.rglob(f"{kernel}-*.nbi")), f"{kernel} is not cached there"
     assert result["forms"] == {"integrate": 1, "integrate_batch": 1, "run_linear": 1}
+
+
+def test_the_command_run_without_make_uses_the_checkouts_cache(tmp_path):
+    """``make`` sets NUMBA_CACHE_DIR to the checkout's .numba_cache; a command run directly from
+    the checkout's environment (no NUMBA_CACHE_DIR) must find the kernels there, not compile them
+    again elsewhere."""
+    import os
+
+    checkout_cache = PACKAGE.parents[1] / ".numba_cache"
+    checkout_cache.mkdir(exist_ok=True)
+    env = {k: v for k, v in os.environ.items() if k != "NUMBA_CACHE_DIR"}
+    code = "from platform_suspension._compiled import cache_folder; print(cache_folder())"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True, env=env,
+                         cwd=tmp_path)
+    assert Path(out.stdout.strip()) == checkout_cache / f"platform_suspension-{sources_digest()[:16]}"

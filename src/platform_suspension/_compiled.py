@@ -4,10 +4,12 @@ numba keys the on-disk cache of a function on the source file that defines it. T
 scheme calls the damper models' laws, which live in other files; after an edit of a model
 alone numba would load a scheme compiled with the old law. :func:`jit` therefore caches every
 compiled function of the package in one folder named for the SHA-256 of the package's sources
-that hold compiled code (``models/`` and ``simulation/``), under numba's cache folder
-(``NUMBA_CACHE_DIR``, else numba's own default): an edit of any of them starts a fresh folder,
-and the cache can never mix code compiled from two versions. Folders of other versions are left
-for the user to delete (``make clean``).
+that hold compiled code (``models/`` and ``simulation/``): an edit of any of them starts a fresh
+folder, and the cache can never mix code compiled from two versions. The folder lies under
+``NUMBA_CACHE_DIR`` (the Makefile sets it to the checkout's ``.numba_cache``); unset, under a
+source checkout's ``.numba_cache`` if there is one, so that the command run directly finds what
+``make kernels`` compiled; else under ``~/.cache/platform-suspension``. Folders of other versions
+are left for the user to delete (``make clean``).
 """
 
 from __future__ import annotations
@@ -44,6 +46,9 @@ def sources_digest(root: Path | None = None) -> str:
 def cache_folder() -> str:
     """The folder this version's compiled functions are cached in."""
     base = os.environ.get("NUMBA_CACHE_DIR") or numba.config.CACHE_DIR
+    checkout = Path(__file__).resolve().parents[2] / ".numba_cache"  # a source checkout's, as make fills it
+    if not base and checkout.is_dir():
+        base = str(checkout)
     if not base:
         home = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
         base = os.path.join(home, "platform-suspension")
