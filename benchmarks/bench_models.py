@@ -80,8 +80,7 @@ def main() -> None:
         m = result.metrics()
         t = time.process_time()
         try:
-            ref = simulate_reference(suspension, mass, base, args.duration, start=args.start,
-                                     max_evaluations_per_sample=20000)
+            ref = simulate_reference(suspension, mass, base, args.duration, start=args.start)
         except SimulationError as exc:
             table.add_row(name, str(result.substeps), "stalled", f"{1e3 * compiled:.2f}", f"{1e3 * with_metrics:.2f}",
                           "-", "-", "-")
