@@ -6,7 +6,7 @@ with the compiled engine and with the independent SciPy implementation
 times, speed ratio and agreement of the study's metrics. Then the throughput of
 :func:`simulate_batch` with 1 and 2 numba threads.
 
-    python benchmarks/bench_models.py [--duration S] [--start S] [--candidates N] [--repeat N]
+    python benchmarks/bench_models.py [--duration S] [--start S] [--candidates N] [--repeat N] [--no-reference]
 
 Targets: compiled >= 200 x faster than SciPy with metrics within 0.5 %; the 220 kg
 Bouc-Wen 20 s run under 5 ms; the batch scales over both cores.
@@ -36,6 +36,8 @@ def main() -> None:
     parser.add_argument("--start", type=float, default=10.0, help="window start in the record [s] (default 10)")
     parser.add_argument("--candidates", type=int, default=64, help="batch size (default 64)")
     parser.add_argument("--repeat", type=int, default=20, help="repeats of the compiled timings (default 20)")
+    parser.add_argument("--no-reference", action="store_true",
+                        help="skip the SciPy runs (about 10 minutes at 20 s, most of it the MR models')")
     args = parser.parse_args()
     os.environ.setdefault("NUMBA_CACHE_DIR", os.path.join(os.path.dirname(__file__), "..", ".numba_cache"))
 
@@ -78,6 +80,10 @@ def main() -> None:
             lambda: simulate(suspension, mass, base, args.duration, start=args.start).metrics(), args.repeat)
         result = simulate(suspension, mass, base, args.duration, start=args.start)
         m = result.metrics()
+        if args.no_reference:
+            table.add_row(name, str(result.substeps), "-", f"{1e3 * compiled:.2f}", f"{1e3 * with_metrics:.2f}",
+                          "-", "-", "-")
+            continue
         t = time.process_time()
         try:
             ref = simulate_reference(suspension, mass, base, args.duration, start=args.start)
