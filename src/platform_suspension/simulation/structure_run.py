@@ -242,11 +242,19 @@ def run_on_base(structure: Structure, base_acceleration, base_velocity0, fs: flo
         element_stats=element_stats, element_internal=rows["internal"])
 
 
+def _read_only(values, shape=None) -> np.ndarray:
+    """A read-only C-contiguous copy. The base motion reaches the kernels read-only from every
+    caller: numba compiles a form per mutability, and a batch runs about a third faster on it."""
+    out = np.array(values, dtype=float, order="C")
+    out = out.reshape(shape) if shape is not None else out
+    out.setflags(write=False)
+    return out
+
+
 def _base_arrays(structure: Structure, base_acceleration, base_velocity0):
-    """The base's accelerations (m, N) and first velocities (m,) as the scheme reads them: writable
-    copies, since numba compiles a kernel anew for read-only arrays (a record's are frozen)."""
-    acc = np.array(base_acceleration, dtype=float, order="C").reshape(len(structure.base), -1)
-    return acc, np.array(base_velocity0, dtype=float).reshape(len(structure.base))
+    """The base's accelerations (m, N) and first velocities (m,) as the scheme reads them."""
+    m = len(structure.base)
+    return _read_only(base_acceleration, (m, -1)), _read_only(base_velocity0, (m,))
 
 
 def diverged_message(label: str, t: float, substeps: int) -> str:
@@ -269,7 +277,8 @@ def _stored_run(a: StructureArrays, base_acc, base_vel0, imposed, fs: float, sub
     hist = np.zeros((sum(sizes.values()), N))
     acc_out = np.zeros((no, N))
     element_stats = np.zeros((ne, 4))
-    history = np.zeros(1) if history is None else np.array(history, dtype=float, order="C")  # writable: one form
+    # Writable, as integrate_batch's own (one compiled form of integrate serves both).
+    history = np.zeros(1) if history is None else np.array(history, dtype=float, order="C")
     status, index = run_kernel(integrate, (a.AK, a.AC, a.E, a.F, a.G, a.S, a.SE, a.O, a.OE, a.D, a.EI, a.ER, a.P,
                                            base_acc, base_vel0, imposed, history, float(history_shift), float(fs),
                                            int(substeps), True, acc_out, np.zeros((nt, 2)), element_stats, hist),
@@ -337,7 +346,8 @@ def imposed_motion_run(structure: Structure, coordinates, rates, fs: float, subs
                                               np.array(rates, dtype=float, ndmin=2)]))
     a = arrays if arrays is not None else imposed_motion_arrays(structure, fs, substeps, commanded=command is not None)
     m, N = a.E.shape[1], imposed.shape[1]
-    status, index, rows, _, _ = _stored_run(a, np.zeros((m, N)), np.zeros(m), imposed, fs, substeps, command,
+    status, index, rows, _, _ = _stored_run(a, _read_only(np.zeros((m, N))), _read_only(np.zeros(m)), imposed, fs,
+                                            substeps, command,
                                             command_delay_s * fs)
     if status != STATUS_OK:
         raise SimulationError(f"{structure.name}: the imposed-motion run diverged at sample {index} "
