@@ -243,8 +243,9 @@ def run_on_base(structure: Structure, base_acceleration, base_velocity0, fs: flo
 
 
 def _read_only(values, shape=None) -> np.ndarray:
-    """A read-only C-contiguous copy. The base motion reaches the kernels read-only from every
-    caller: numba compiles a form per mutability, and a batch runs about a third faster on it."""
+    """A read-only C-contiguous copy. The base motion reaches the scheme read-only from every
+    caller: numba compiles a form per mutability, and a batch of the scheme runs about a third
+    faster on it (the linear path, about a tenth faster on a writable copy, gets one)."""
     out = np.array(values, dtype=float, order="C")
     out = out.reshape(shape) if shape is not None else out
     out.setflags(write=False)
@@ -526,7 +527,7 @@ def _linear_batch(structure, a: StructureArrays, AK, AC, acc, fs):
     travel = np.zeros((a.D.shape[0], 2, nd))
     run_linear(last(Phi), last(Ga), last(Gb), np.ascontiguousarray(np.moveaxis(Ch, 1, -1)),
                np.ascontiguousarray(np.moveaxis(Ha, 1, -1)), np.ascontiguousarray(np.moveaxis(Hb, 1, -1)), a.O,
-               a.OE, a.D, acc, fs, sos, gains, np.zeros((0, 0, 0)), weighted_sq, travel, np.zeros((0, 0, 0)))
+               a.OE, a.D, np.array(acc), fs, sos, gains, np.zeros((0, 0, 0)), weighted_sq, travel, np.zeros((0, 0, 0)))
     return np.sqrt(weighted_sq / N), travel
 
 
