@@ -91,6 +91,8 @@ class FilePlatform:
     """
 
     objectives = OBJECTIVES
+    #: Its suspensions are optimised over the whole file, not one unit per direction.
+    unit_per_direction = False
     objective_keys = MappingProxyType({"f_acc": "weighted_rms_acceleration_m_s2", "f_disp": "rms_relative_displacement_m"})
     options = FILE_PLATFORM_OPTIONS
 

@@ -99,6 +99,8 @@ class PlatePlatform:
 
     name = "plate-3dof"
     directions = tuple(PLATE_AXES)
+    #: x and y are optimised together, not one unit per direction (:class:`TwoUnitPlatform`).
+    unit_per_direction = False
     objectives = OBJECTIVES
     objective_keys = MappingProxyType({"f_acc": "total_value_m_s2", "f_disp": "rms_travel_m"})
     objective_note = OBJECTIVE_NOTE

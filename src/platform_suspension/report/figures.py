@@ -14,7 +14,6 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from .._io import atomic_path
-from ..models.plate import PlateGeometry
 
 #: Line colours per suspension, the same in every figure ("base": the cabin floor).
 COLOURS = {"passive": "tab:blue", "skyhook": "tab:green", "mr": "tab:red", "base": "0.45"}
@@ -260,7 +259,7 @@ def study_figures(result, out_dir, *, window_s: float = 10.0) -> list[Path]:
     """
     out = Path(os.fspath(out_dir))
     study, record = result.study, result.record
-    plate = isinstance(getattr(study.platform, "geometry", None), PlateGeometry)  # a plate's figures
+    plate = getattr(study.platform, "geometry", None) is not None  # a plate's figures
     start = study.window_start_s
     written = []
     axes = list(dict.fromkeys(d.record_axis for d in study.directions.values()))

@@ -277,7 +277,6 @@ def _worse(case) -> bool:
 def platform_tables(result) -> tuple:
     """Rich tables printed after Table 1: the plate's own quantities and a comparison."""
     from rich.markup import escape
-    from rich.markup import escape
     from rich.table import Table
 
     tables = []

@@ -347,9 +347,8 @@ def imposed_motion_run(structure: Structure, coordinates, rates, fs: float, subs
                                               np.array(rates, dtype=float, ndmin=2)]))
     a = arrays if arrays is not None else imposed_motion_arrays(structure, fs, substeps, commanded=command is not None)
     m, N = a.E.shape[1], imposed.shape[1]
-    status, index, rows, _, _ = _stored_run(a, _read_only(np.zeros((m, N))), _read_only(np.zeros(m)), imposed, fs,
-                                            substeps, command,
-                                            command_delay_s * fs)
+    at_rest = _read_only(np.zeros((m, N))), _read_only(np.zeros(m))  # the base, in the scheme's form
+    status, index, rows, _, _ = _stored_run(a, *at_rest, imposed, fs, substeps, command, command_delay_s * fs)
     if status != STATUS_OK:
         raise SimulationError(f"{structure.name}: the imposed-motion run diverged at sample {index} "
                               f"({substeps} sub-steps per sample); give more sub-steps")

@@ -545,7 +545,7 @@ def _directions(table: Mapping, platform, where: str, number) -> dict[str, Direc
                              "give the number of springs of stiffness k (the study: 4)")
         stroke = d.get("stroke_m")
         if stroke is not None:
-            if not getattr(platform, "unit_per_direction", False):
+            if not platform.unit_per_direction:
                 raise InputError(f"{where}: [directions.{name}].stroke_m applies to a platform of one unit per direction; the "
                                  f"{platform.name} platform takes none, so drop it")
             stroke = number(stroke, f"[directions.{name}].stroke_m")

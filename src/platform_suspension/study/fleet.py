@@ -96,7 +96,7 @@ def record_window(record, start_s: float | None, duration_s: float | None) -> tu
 
 def check_two_unit(study) -> None:
     """A fleet runs the per-direction units of a two-unit study: a one-line error for another."""
-    if not getattr(study.platform, "unit_per_direction", False):
+    if not study.platform.unit_per_direction:
         raise InputError(f"a fleet runs the units of a two-unit study; {study.name!r} is a {study.platform_name} "
                          "study; give a two-unit study with --study")
 

@@ -65,7 +65,7 @@ def _findings(study, result):
     from ..platforms.spectral import displacement_ratio_bound
 
     paper = study.paper
-    if getattr(study.platform, "unit_per_direction", False):
+    if study.platform.unit_per_direction:
         for d, direction in study.directions.items():
             p = paper.get("passive", {}).get(d)
             if not p or "rms_relative_displacement_m" not in p:

@@ -36,7 +36,7 @@ def front_objectives(study) -> tuple[str, str]:
 
 def _joint(study) -> bool:
     """Whether the study's platform optimises a suspension over all directions at once (the plate)."""
-    return not getattr(study.platform, "unit_per_direction", False)
+    return not study.platform.unit_per_direction
 
 
 @dataclass(frozen=True)

@@ -223,8 +223,8 @@ def damper_sizing(direction: str = "x", *, force_scales: Sequence[float] | None 
     from .driver import load_excitation, optimise_case, passive_reference, with_highpass
 
     t0 = time.perf_counter()
-    study = load_study("two-unit" if study is None else study) if not isinstance(study, StudyDefinition) else study
-    if not getattr(study.platform, "unit_per_direction", False):
+    study = study if isinstance(study, StudyDefinition) else load_study(study)  # None: the packaged two-unit study
+    if not study.platform.unit_per_direction:
         raise InputError(f"damper sizing sizes one unit of a two-unit study; {study.name!r} is a "
                          f"{study.platform_name} study: give a study with platform = \"two-unit\"")
     if direction not in study.directions:

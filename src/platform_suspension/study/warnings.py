@@ -175,7 +175,7 @@ def stroke_notes(study) -> list[str]:
             return [f"no stroke given ([platform] stroke_m): the optimum's travel on output "
                     f"{study.platform.output!r} is not limited"]
         return []
-    if not getattr(study.platform, "unit_per_direction", False):
+    if not study.platform.unit_per_direction:
         return []
     return [f"no stroke given for direction {d} ([directions.{d}] stroke_m): the optimum's travel is not limited"
             for d in dict.fromkeys(c.direction for c in study.cases) if study.directions[d].stroke_m is None]
