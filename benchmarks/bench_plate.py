@@ -56,7 +56,9 @@ def main() -> None:
         batch = time.perf_counter() - t
         t = time.perf_counter()
         try:
-            simulate_plate_reference(template, record, 1.0, start=d.window_start_s)
+            # 50 evaluations per sample: the passive reference needs fewer; a sliding on-off law
+            # exhausts the default 2,000 only after minutes.
+            simulate_plate_reference(template, record, 1.0, start=d.window_start_s, max_evaluations_per_sample=50)
         except SimulationError as exc:
             # Two dampers per axis with continuously evaluated on-off laws slide: the adaptive
             # solver cannot follow them (the compiled scheme's sub-step laws can).

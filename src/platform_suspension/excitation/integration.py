@@ -75,7 +75,6 @@ from __future__ import annotations
 from typing import NamedTuple
 
 import numpy as np
-import scipy.fft as sfft
 
 from .._validate import sampling_rate
 from ..errors import InputError
@@ -179,6 +178,8 @@ def integrate_acceleration(acceleration, fs, highpass_hz=DEFAULT_HIGHPASS_HZ, *,
     .. [2] A. Brandt and R. Brincker, "Integrating time signals in frequency domain -
        Comparison with time domain integration", Measurement 58, 511-519, 2014.
     """
+    import scipy.fft as sfft  # imported when used: the package imports fast
+
     a = np.asarray(acceleration, dtype=float)
     fs = sampling_rate(fs)
     _check_arguments(a, fs, float(highpass_hz), float(transition_hz))

@@ -49,8 +49,6 @@ from types import MappingProxyType
 from typing import Mapping
 
 import numpy as np
-import scipy.fft as sfft
-from scipy.integrate import quad
 
 from .._validate import sampling_rate
 from ..errors import InputError
@@ -132,6 +130,8 @@ class Iso7096Class:
 
 @lru_cache(maxsize=None)
 def _band_rms(spectral_class: Iso7096Class) -> float:
+    from scipy.integrate import quad  # half a second to import: only when used
+
     lower, upper = spectral_class.band_hz
     corners = [c for c in (spectral_class.highpass_hz, spectral_class.lowpass_hz) if lower < c < upper]
     mean_square, _ = quad(lambda f: float(spectral_class.psd(f)), lower, upper, points=corners or None,
@@ -276,6 +276,8 @@ def iso7096_record(name: str, duration_s: float, fs: float, seed: int = 0) -> Re
     ----------
     .. [1] EN ISO 7096:2000 (test signal: filtered white noise, tapers, sampling rate).
     """
+    import scipy.fft as sfft  # imported when used: the package imports fast
+
     spectral_class = iso7096_class(name)
     rules = _test_signal()
     fs = sampling_rate(fs)

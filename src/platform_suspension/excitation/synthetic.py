@@ -80,7 +80,6 @@ from types import MappingProxyType
 from typing import Mapping
 
 import numpy as np
-import scipy.fft as sfft
 
 from ..errors import InputError
 from .record import AXES, Record
@@ -336,6 +335,8 @@ def excavator_cabin(seed: int = DEFAULT_SEED, *, duration_s: float = 162.0, fs: 
     .. [1] M. Shinozuka and C.-M. Jan, "Digital simulation of random processes and its
        applications", J. Sound Vib. 25(1), 111-128, 1972.
     """
+    import scipy.fft as sfft  # imported when used: the package imports fast
+
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
         raise InputError(f"seed must be a non-negative integer, got {seed!r}")
     fs = _number(fs, "fs", minimum=0.0, strict=True)

@@ -32,7 +32,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import signal as scipy_signal
 
 from .._validate import finite_samples, sampling_rate
 from ..errors import InputError
@@ -159,6 +158,8 @@ def transmissibility(seat, floor, fs: float, resolution_hz: float = DEFAULT_RESO
     if nperseg > seat.size:
         raise InputError(f"a resolution of {resolution_hz:g} Hz needs records of at least {nperseg / fs:g} s, got "
                          f"{seat.size / fs:g} s; give a longer record or a coarser resolution")
+    from scipy import signal as scipy_signal  # about a second to import: only when used
+
     kw = {"fs": fs, "window": "hann", "nperseg": nperseg, "detrend": "constant"}
     f, g_ff = scipy_signal.welch(floor, **kw)
     _, g_ss = scipy_signal.welch(seat, **kw)

@@ -36,7 +36,6 @@ import warnings
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import fft as sp_fft
 
 from .._validate import sampling_rate as _positive_rate
 from ..errors import InputError
@@ -258,6 +257,8 @@ def weighting_response(name: str, frequencies):
 @functools.lru_cache(maxsize=64)
 def _grid_response(name: str, fs: float, nfft: int) -> np.ndarray:
     """H on the rfft grid of an `nfft`-point transform at `fs`; read-only, cached."""
+    from scipy import fft as sp_fft  # imported when used: the package imports fast
+
     h = _response(WEIGHTINGS[name], sp_fft.rfftfreq(nfft, 1.0 / fs))
     if nfft % 2 == 0:
         # The Nyquist bin of a real signal is real; keep only its in-phase part explicitly.
@@ -356,6 +357,8 @@ def weight(signal, fs: float, name: str, axis: int = -1) -> np.ndarray:
     ----------
     .. [1] ISO 2631-1:1997, 6.4 and Annex A; ISO 8041-1:2017, Formulae (1)-(5), Table 3.
     """
+    from scipy import fft as sp_fft  # imported when used: the package imports fast
+
     p = get_weighting(name)
     fs = _positive_rate(fs)
     _check_rate(p, fs)
