@@ -63,7 +63,7 @@ stroke = 0.01 * np.sin(np.arange(200) / 20.0)
 stroke.setflags(write=False)
 stroke_response(MRBoucWen(4000.0, 1.0), stroke, stroke, 1000.0)
 print(json.dumps({"folder": cache_folder(), "forms": {k.__name__: len(k.signatures) for k in
-                  (scheme.integrate, scheme.integrate_batch, linear.run_linear)}}))
+                  (scheme.integrate, linear.run_linear)}}))
 """
 
 
@@ -72,9 +72,9 @@ def test_the_element_scheme_caches_in_this_versions_folder_and_every_run_finds_i
     result = json.loads(out.stdout.strip().splitlines()[-1])
     folder = Path(result["folder"])
     assert folder.name == f"platform_suspension-{sources_digest()[:16]}"
-    for kernel in ("scheme.integrate", "scheme.integrate_batch", "linear.run_linear"):
+    for kernel in ("scheme.integrate", "linear.run_linear"):
         assert list(folder.rglob(f"{kernel}-*.nbi")), f"{kernel} is not cached there"
-    assert result["forms"] == {"integrate": 1, "integrate_batch": 1, "run_linear": 1}
+    assert result["forms"] == {"integrate": 1, "run_linear": 1}
 
 
 def test_the_command_run_without_make_uses_the_checkouts_cache(tmp_path):

@@ -47,12 +47,14 @@ def compiled_for(function, signature, **options):
     return form
 
 
-def call_kernel(kernel, *args):
-    """Call a compiled kernel that takes damper laws as function values, without numba's notice.
+def call_kernel(kernel, laws, *args):
+    """``kernel(*args, laws)``; with laws (function values), without numba's notice.
 
     The notice that first-class function values are experimental is issued at every call's
     argument typing; it says nothing to a user, and a caller that turns warnings into errors
     must not see it.
     """
+    if laws is None:
+        return kernel(*args, None)
     with quiet_compilation():
-        return kernel(*args)
+        return kernel(*args, laws)

@@ -176,6 +176,37 @@ EQUILIBRIUM_STEP = 1e-5
 
 
 @jit()
+def solve_small(a, b):
+    """``a x = b`` for a small dense system: Gaussian elimination with partial pivoting (as LAPACK's
+    dgesv for these sizes). numba's ``np.linalg.solve`` would cost about 10 s of compile time."""
+    n = b.shape[0]
+    lu = a.copy()
+    x = b.copy()
+    for k in range(n):
+        p = k
+        for i in range(k + 1, n):
+            if abs(lu[i, k]) > abs(lu[p, k]):
+                p = i
+        if lu[p, k] == 0.0:
+            raise ValueError("singular Jacobian of the static equilibrium")
+        if p != k:
+            for j in range(n):
+                lu[k, j], lu[p, j] = lu[p, j], lu[k, j]
+            x[k], x[p] = x[p], x[k]
+        inverse = 1.0 / lu[k, k]
+        for i in range(k + 1, n):
+            factor = lu[i, k] * inverse
+            for j in range(k + 1, n):
+                lu[i, j] -= factor * lu[k, j]
+            x[i] -= factor * x[k]
+    for k in range(n - 1, -1, -1):
+        x[k] /= lu[k, k]
+        for i in range(k):
+            x[i] -= x[k] * lu[i, k]
+    return x
+
+
+@jit()
 def equilibrium(AK, F, G, EI, ER, P, CCOFF, laws):
     """Static equilibrium of a platform at rest on its base (relative coordinates), by Newton's
     method on the rest accelerations with a finite-difference Jacobian from 0 (the answer,
@@ -198,7 +229,7 @@ def equilibrium(AK, F, G, EI, ER, P, CCOFF, laws):
             rest_acceleration(trial, AK, F, G, EI, ER, P, CCOFF, shifted, laws)
             for i in range(n):
                 jac[i, c] = (shifted[i] - res[i]) / EQUILIBRIUM_STEP
-        dr = np.linalg.solve(jac, -res)
+        dr = solve_small(jac, -res)
         r += dr
         rest_acceleration(r, AK, F, G, EI, ER, P, CCOFF, res, laws)
         small = True

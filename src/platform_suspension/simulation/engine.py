@@ -290,7 +290,7 @@ def simulate_batch(suspension, designs, mass, base, duration=None, *, start=0.0,
     Notes
     -----
     The unit as a platform (:func:`unit_structure`) in a batch of the element scheme
-    (:func:`.structure_run.batch_on_base`): the candidates run in parallel over numba's threads
+    (:func:`.structure_run.batch_on_base`): the candidates run in parallel on numba's number of threads
     in blocks, their weighted RMS taken block by block; the RMS relative displacement is
     accumulated inside the kernel.
 

@@ -75,7 +75,6 @@ import math
 
 import numba
 import numpy as np
-from numba import prange
 from numba import types as nt
 
 from .._compiled import jit
@@ -586,45 +585,35 @@ def integrate(AK, AC, E, F, G, S, SE, O, OE, D, EI, ER, P, base_acc, base_vel0, 
     return STATUS_OK, N
 
 
-@jit(parallel=True)
-def integrate_batch(AKs, ACs, E, F, G, S, SE, O, OE, D, EI, ERs, P, base_acc, base_vel0, fs, substeps, acc_out,
-                    travel_stats, element_stats, status, index, laws):
-    """:func:`integrate` of many designs (their AK, AC and element data), in parallel over them;
-    each exactly the single run without its history."""
-    no_imposed = np.zeros((0, 0))
-    no_history = np.zeros(1)
-    no_hist = np.zeros((0, 0))
-    # A run-time False: a literal one would compile integrate a second time, for that literal.
-    store = AKs.shape[0] < 0
-    for i in prange(AKs.shape[0]):
-        st, at = integrate(AKs[i], ACs[i], E, F, G, S, SE, O, OE, D, EI, ERs[i], P, base_acc, base_vel0, no_imposed,
-                           no_history, 0.0, fs, substeps, store, acc_out[i], travel_stats[i], element_stats[i],
-                           no_hist, laws)
-        status[i] = st
-        index[i] = at
-
-
 #: The kernels' forms for the laws of models written outside the package, by kernel and
 #: argument types (compiled on first use, then loaded from the cache).
 _LAWS_FORMS: dict = {}
 
 
 def run_kernel(kernel, args, laws):
-    """``kernel(*args, laws)``: :func:`integrate` or :func:`integrate_batch` with its last
-    argument, the laws of the elements' models written outside the package (a tuple of their
+    """``kernel(*args, laws)``: :func:`integrate` (or a function it calls) with its last argument,
+    the laws of the elements' models written outside the package (a tuple of their
     ``DamperModel.laws``, indexed by EI_LAW) or None.
 
     With laws, the kernel's form for them runs: compiled the first time for these argument types
     (about half a minute), with the laws typed as function values, so one compiled form serves
-    every such model. That form of the batch runs its designs one after the other (numba's
-    parallel loop takes no function values).
+    every such model.
     """
+    from .compiled_cache import call_kernel
+
+    return call_kernel(*kernel_form(kernel, args, laws), *args)
+
+
+def kernel_form(kernel, args, laws):
+    """``(form, laws)``: the compiled function that runs ``kernel(*args, laws)`` and the value of its
+    last argument. A caller that calls the form itself (from several threads: it releases the
+    GIL) holds :func:`.compiled_cache.quiet_compilation` around the calls."""
     if laws is None:
-        return kernel(*args, None)
-    from .compiled_cache import call_kernel, compiled_for
+        return kernel, None
+    from .compiled_cache import compiled_for
 
     signature = tuple(numba.typeof(a) for a in args) + (nt.UniTuple(LAWS_TYPE, len(laws)),)
     key = (kernel.__name__, signature)
     if key not in _LAWS_FORMS:
         _LAWS_FORMS[key] = compiled_for(kernel.py_func, signature)
-    return call_kernel(_LAWS_FORMS[key], *args, laws)
+    return _LAWS_FORMS[key], laws

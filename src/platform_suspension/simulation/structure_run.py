@@ -278,7 +278,7 @@ def _stored_run(a: StructureArrays, base_acc, base_vel0, imposed, fs: float, sub
     hist = np.zeros((sum(sizes.values()), N))
     acc_out = np.zeros((no, N))
     element_stats = np.zeros((ne, 4))
-    # Writable, as integrate_batch's own (one compiled form of integrate serves both).
+    # Writable, as a batch's (one compiled form of integrate serves both).
     history = np.zeros(1) if history is None else np.array(history, dtype=float, order="C")
     status, index = run_kernel(integrate, (a.AK, a.AC, a.E, a.F, a.G, a.S, a.SE, a.O, a.OE, a.D, a.EI, a.ER, a.P,
                                            base_acc, base_vel0, imposed, history, float(history_shift), float(fs),
@@ -468,36 +468,63 @@ def batch_on_base(structure: Structure, designs: Mapping, base_acceleration, bas
 
 
 def _scheme_batch(structure, a: StructureArrays, AK, AC, ER, acc, vel0, fs, n_steps, columns, start_s):
-    """Weighted RMS (no, nd) and travel statistics (nt, 2, nd) of designs by the scheme, in blocks."""
+    """Weighted RMS (no, nd) and travel statistics (nt, 2, nd) of designs by the scheme, in blocks.
+
+    Each design is one run of :func:`.scheme.integrate` without its history, the designs of a
+    block on numba's number of threads (Python threads: the compiled scheme releases the GIL, so
+    one compiled form serves single runs and batches, a model written outside the package's too).
+    """
     from ..iso2631 import weighted_rms
-    from .scheme import STATUS_OK, integrate_batch, run_kernel
+    from .compiled_cache import quiet_compilation
+    from .scheme import STATUS_OK, integrate, kernel_form
 
     nd, N = AK.shape[0], acc.shape[1]
-    no, nt = a.O.shape[0], a.D.shape[0]
+    no, nt, ne = a.O.shape[0], a.D.shape[0], a.G.shape[0]
     weighted = np.zeros((no, nd))
     travel = np.zeros((nt, 2, nd))
+    none = np.zeros((0, 0)), np.zeros(1), np.zeros((0, 0))  # no imposed motion, command history, history
     block = max(1, int(BLOCK_BYTES // (8 * no * N)))
     for lo in range(0, nd, block):
         hi = min(nd, lo + block)
         acc_out = np.zeros((hi - lo, no, N))
         travel_stats = np.zeros((hi - lo, nt, 2))
-        element_stats = np.zeros((hi - lo, a.G.shape[0], 4))
-        status = np.zeros(hi - lo, dtype=np.int64)
-        index = np.zeros(hi - lo, dtype=np.int64)
-        run_kernel(integrate_batch, (np.ascontiguousarray(AK[lo:hi]), np.ascontiguousarray(AC[lo:hi]), a.E, a.F,
-                                     a.G, a.S, a.SE, a.O, a.OE, a.D, a.EI, np.ascontiguousarray(ER[lo:hi]), a.P, acc,
-                                     vel0, fs, n_steps, acc_out, travel_stats, element_stats, status, index), a.laws)
-        bad = np.flatnonzero(status != STATUS_OK)
-        if bad.size:
-            i = int(bad[0])
+        element_stats = np.zeros((hi - lo, ne, 4))
+        AKb, ACb, ERb = (np.ascontiguousarray(x[lo:hi]) for x in (AK, AC, ER))
+
+        def args(i):
+            return (AKb[i], ACb[i], a.E, a.F, a.G, a.S, a.SE, a.O, a.OE, a.D, a.EI, ERb[i], a.P, acc, vel0, none[0],
+                    none[1], 0.0, fs, n_steps, False, acc_out[i], travel_stats[i], element_stats[i], none[2])
+
+        form, laws = kernel_form(integrate, args(0), a.laws)
+        with quiet_compilation():
+            runs = _in_threads(lambda i: form(*args(i), laws), hi - lo)
+        bad = [i for i, (status, _) in enumerate(runs) if status != STATUS_OK]
+        if bad:
+            i = bad[0]
             design = ", ".join(f"{k} = {v[lo + i]:.6g}" for k, v in columns.items())
-            time_s = start_s + index[i] / fs
+            time_s = start_s + runs[i][1] / fs
             raise DesignDiverged(f"{structure.name}: design {design} diverged at t = {time_s:.3f} s ({n_steps} "
                                  f"sub-steps); narrow its interval or give more sub-steps", lo + i, time_s, n_steps)
         for o, out in enumerate(structure.outputs):
             weighted[o, lo:hi] = weighted_rms(acc_out[:, o, :], fs, out.weighting, axis=-1)
         travel[:, :, lo:hi] = np.moveaxis(travel_stats, 0, -1)
     return weighted, travel
+
+
+def _in_threads(run, count: int) -> list:
+    """``[run(i) for i in range(count)]`` on numba's number of threads; an interrupt cancels the
+    calls not yet started and waits for the running ones."""
+    import numba
+    from concurrent.futures import ThreadPoolExecutor
+
+    threads = min(numba.get_num_threads(), count)
+    if threads <= 1:
+        return [run(i) for i in range(count)]
+    pool = ThreadPoolExecutor(threads)
+    try:
+        return list(pool.map(run, range(count)))
+    finally:
+        pool.shutdown(wait=True, cancel_futures=True)
 
 
 def _linear_batch(structure, a: StructureArrays, AK, AC, acc, fs):
@@ -532,7 +559,7 @@ def _linear_batch(structure, a: StructureArrays, AK, AC, acc, fs):
 
 def compile_kernels(part: str = "all") -> None:
     """Compile (or load from numba's cache) the kernels every platform uses, on a small seat over
-    1 s: ``"scheme"`` one run of the element scheme and a batch of it, ``"linear"`` a batch of the
+    1 s: ``"scheme"`` one run of the element scheme, ``"linear"`` a batch of the
     linear fast path, ``"all"`` both (:mod:`.precompile` runs the two parts in two processes)."""
     from ..excitation import from_arrays
     from .structure import Element, Output
@@ -548,8 +575,6 @@ def compile_kernels(part: str = "all") -> None:
     seat = dataclasses.replace(linear, elements=linear.elements + (stops,))
     record = from_arrays(200.0, z=np.sin(np.arange(400) / 20.0), highpass_hz=0.0)
     if part in ("all", "scheme"):
-        simulate_structure(seat, record, 1.0)
-        skyhook = seat.with_values({"damper.model": "skyhook", "damper.c_sky": 800.0})  # always the scheme
-        simulate_structure_batch(skyhook, {"spring.k": [8000.0, 12000.0]}, record, 1.0)
+        simulate_structure(seat, record, 1.0)  # (a batch of the scheme runs the same compiled form)
     if part in ("all", "linear"):
         simulate_structure_batch(linear, {"spring.k": [8000.0, 12000.0]}, record, 1.0)
