@@ -220,8 +220,12 @@ def simulate(suspension, mass, base, duration=None, *, start=0.0, substeps=None)
     model = damper_model_of(suspension)
     mass = _mass(mass)
     window, fs, t0 = _base_window(base, start, duration)
-    substeps = _substeps(substeps, suspension, mass, fs)
     structure = unit_structure(suspension, mass, _axis(base))
+    if substeps is None:
+        with command_range_notices_silenced():  # (the design warned of its command when it was made)
+            substeps = structure_run.default_substeps(structure, fs)
+    else:
+        substeps = substep_count(substeps)
     run = run_on_base(structure, window.acceleration, window.velocity[:1], fs, start_s=t0, substeps=substeps)
     r = run.relative_coordinates[0]
     rd = run.relative_velocities[0]
