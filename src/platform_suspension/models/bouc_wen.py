@@ -107,10 +107,13 @@ def bouc_wen_z_rate(z, w0, b, gamma, beta, a_coef, n):
     """z' of the Bouc-Wen model and its derivative in z, with w = w0 - b z (Eq. 11-12)."""
     w = w0 - b * z
     az = abs(z)
-    if n == 2.0:
-        p1 = az
-    elif n == 1.0:
+    # |z|^(n-1) of n = 1 or 2 (the published sets: n = 2) as a product, of any other n by pow. A
+    # test n == 2.0 would not do: the compiler folds its branch into pow(|z|, n - 1), which equals
+    # |z| there, and calls pow (about a third of a Bouc-Wen run's time) at every evaluation.
+    if 1.0 <= n <= 2.0 and n == math.floor(n):
         p1 = 1.0
+        for _ in range(int(n) - 1):
+            p1 *= az
     else:
         p1 = az ** (n - 1.0)
     pn = az * p1
