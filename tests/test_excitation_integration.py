@@ -175,3 +175,34 @@ def test_short_records_are_handled():
     for n in (2, 3, 10, 50):
         a, v, d = integrate_acceleration(np.arange(n, dtype=float) ** 2, 100.0)
         assert np.all(np.isfinite(d)) and d.size == n
+
+
+_MOTION_DIGEST = """
+import hashlib
+import numpy  # before the package, as a user's script would
+from platform_suspension.excitation import excavator_cabin
+record = excavator_cabin()
+h = hashlib.sha256()
+for name in record.axes:
+    motion = record.axis(name)
+    for values in (motion.acceleration, motion.velocity, motion.displacement):
+        h.update(values.tobytes())
+print(h.hexdigest())
+"""
+
+
+def test_the_integrated_record_does_not_depend_on_the_blas_threads_the_environment_asks_for():
+    """The integration's dot products sum in another order on a multi-threaded BLAS; the package
+    runs BLAS on one thread, so the embedded record's motion is the same bit for bit on any
+    machine, whatever OPENBLAS_NUM_THREADS says and whether numpy was imported first."""
+    import os
+    import subprocess
+    import sys
+
+    digests = set()
+    for threads in ("1", "2", "4"):
+        env = {**os.environ, "OPENBLAS_NUM_THREADS": threads}
+        out = subprocess.run([sys.executable, "-c", _MOTION_DIGEST], env=env, capture_output=True, text=True,
+                             check=True)
+        digests.add(out.stdout.strip())
+    assert len(digests) == 1
