@@ -164,3 +164,19 @@ class TwoObjective(RandomSearch):
 def test_a_multi_objective_algorithm_is_refused_by_the_single_optimum_minimize():
     with pytest.raises(InputError, match="2-objective"):
         minimize(_problem("white"), TwoObjective())
+
+
+def _rough_corner(X):
+    """Minimum 0 on the corner (0, 0) of the unit box; a ripple of 1e-3 at about the polish's
+    finite-difference step misleads its gradient near the corner."""
+    X = np.atleast_2d(X)
+    return X.sum(axis=1) + 1e-3 * np.sin(2e4 * X).sum(axis=1) ** 2
+
+
+def test_an_optimum_on_a_bound_is_not_left_a_rough_objectives_noise_inside_it():
+    """The best design near a bound is tried on it: every seed ends on the corner exactly (without
+    that step, seed 0's polish stops at (2.3e-4, 5.3e-5))."""
+    for seed in range(6):
+        out = DifferentialEvolution(population_size=10).run(_rough_corner, np.zeros(2), np.ones(2),
+                                                            Termination(max_generations=30, tol=1e-2), seed=seed)
+        assert np.array_equal(out.x, [0.0, 0.0]) and out.fun == 0.0, seed

@@ -77,7 +77,12 @@ class DifferentialEvolution:
     generation evaluated as one batch (``vectorized=True, updating="deferred"``), so every
     generation is a single parallel simulation call. The polish is L-BFGS-B in coordinates
     scaled to the unit box, with central-difference gradients evaluated as one batch of
-    ``2 n_var + 1`` designs; it is kept only if it improves the objective.
+    ``2 n_var + 1`` designs; it is kept only if it improves the objective. Then, where the best
+    design lies within :data:`BOUND_SNAP` of the interval from a bound but not on it, the design
+    with those variables on their bounds is evaluated once and kept if it is better: an optimum on
+    a bound (the study's MR suspensions end on the corner of their box) is not left a rounding's
+    worth of noise inside it by a polish whose finite differences the objective's roughness
+    misleads.
 
     Parameters
     ----------
@@ -187,8 +192,29 @@ class DifferentialEvolution:
             x_pol, f_pol = polish_box(fn, x_best, lower, upper, self.polish_step, self.polish_maxiter)
             if f_pol < f_best:
                 x_best, f_best, polished = x_pol, f_pol, True
+        snapped = snapped_to_bounds(x_best, lower, upper)
+        if snapped is not None:
+            f_snap = float(fn(snapped[None, :])[0])
+            if f_snap < f_best:
+                x_best, f_best = snapped, f_snap
         return AlgorithmOutcome(x=x_best, fun=f_best, nit=int(de.nit), success=bool(de.success),
                                 message=str(de.message), history=np.array(history), polished=polished)
+
+
+#: Distance from a bound, as a fraction of the interval, within which a best design's variable is
+#: tried on the bound [-].
+BOUND_SNAP = 0.02
+
+
+def snapped_to_bounds(x, lower, upper):
+    """`x` with every variable within :data:`BOUND_SNAP` of the interval from a bound set on that
+    bound, or None when no variable is near a bound without lying on it."""
+    span = upper - lower
+    near_lower = (x - lower <= BOUND_SNAP * span) & (x != lower)
+    near_upper = (upper - x <= BOUND_SNAP * span) & (x != upper) & ~near_lower
+    if not (np.any(near_lower) or np.any(near_upper)):
+        return None
+    return np.where(near_lower, lower, np.where(near_upper, upper, x))
 
 
 def polish_box(fn, x0, lower, upper, step, maxiter):
