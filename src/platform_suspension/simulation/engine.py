@@ -143,7 +143,14 @@ def default_substeps(suspension, mass: float, fs: float, level=None) -> int:
         if level is not None:
             top = float(np.max(np.asarray(level, dtype=float)))
             suspension = suspension.replace(**{suspension.level_variable: top})
-        return structure_run.default_substeps(unit_structure(suspension, mass), float(fs))
+        return _structure_substeps(unit_structure(suspension, mass), fs)
+
+
+def _structure_substeps(structure: Structure, fs: float) -> int:
+    """:func:`.structure_run.default_substeps` of a unit's structure, its design's command range
+    not warned of again (the design warned when it was made, the caller of a level's)."""
+    with command_range_notices_silenced():
+        return structure_run.default_substeps(structure, float(fs))
 
 
 def _substeps(substeps, suspension, mass, fs, level=None) -> int:
@@ -221,11 +228,7 @@ def simulate(suspension, mass, base, duration=None, *, start=0.0, substeps=None)
     mass = _mass(mass)
     window, fs, t0 = _base_window(base, start, duration)
     structure = unit_structure(suspension, mass, _axis(base))
-    if substeps is None:
-        with command_range_notices_silenced():  # (the design warned of its command when it was made)
-            substeps = structure_run.default_substeps(structure, fs)
-    else:
-        substeps = substep_count(substeps)
+    substeps = _structure_substeps(structure, fs) if substeps is None else substep_count(substeps)
     run = run_on_base(structure, window.acceleration, window.velocity[:1], fs, start_s=t0, substeps=substeps)
     r = run.relative_coordinates[0]
     rd = run.relative_velocities[0]

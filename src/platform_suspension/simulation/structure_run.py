@@ -482,7 +482,7 @@ def _scheme_batch(structure, a: StructureArrays, AK, AC, ER, acc, vel0, fs, n_st
     no, nt, ne = a.O.shape[0], a.D.shape[0], a.G.shape[0]
     weighted = np.zeros((no, nd))
     travel = np.zeros((nt, 2, nd))
-    none = np.zeros((0, 0)), np.zeros(1), np.zeros((0, 0))  # no imposed motion, command history, history
+    no_imposed, no_command_history, no_history = np.zeros((0, 0)), np.zeros(1), np.zeros((0, 0))
     block = max(1, int(BLOCK_BYTES // (8 * no * N)))
     for lo in range(0, nd, block):
         hi = min(nd, lo + block)
@@ -492,8 +492,9 @@ def _scheme_batch(structure, a: StructureArrays, AK, AC, ER, acc, vel0, fs, n_st
         AKb, ACb, ERb = (np.ascontiguousarray(x[lo:hi]) for x in (AK, AC, ER))
 
         def args(i):
-            return (AKb[i], ACb[i], a.E, a.F, a.G, a.S, a.SE, a.O, a.OE, a.D, a.EI, ERb[i], a.P, acc, vel0, none[0],
-                    none[1], 0.0, fs, n_steps, False, acc_out[i], travel_stats[i], element_stats[i], none[2])
+            return (AKb[i], ACb[i], a.E, a.F, a.G, a.S, a.SE, a.O, a.OE, a.D, a.EI, ERb[i], a.P, acc, vel0,
+                    no_imposed, no_command_history, 0.0, fs, n_steps, False, acc_out[i], travel_stats[i],
+                    element_stats[i], no_history)
 
         form, laws = kernel_form(integrate, args(0), a.laws)
         with quiet_compilation():
