@@ -145,6 +145,26 @@ def test_commands_above_the_identified_range_warn_with_the_excess(record):
         simulate_batch(MRBoucWen(4000.0, 1.0), {"command": [0.0, 2.25]}, 220.0, base, 2.0)
 
 
+def test_a_command_above_the_range_is_warned_of_once_where_the_design_is_made(record):
+    from platform_suspension.simulation.structure import Element, Output, Structure
+    from platform_suspension.simulation.structure_run import simulate_structure
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        design = MRBoucWen(4000.0, 3.0)
+        simulate(design, 220.0, record.axis("x"), 2.0)
+        row = {"platform": 1.0, "x": -1.0}
+        structure = Structure("unit", ("platform",), [[220.0]], ("x",), (
+            Element("springs", "spring", row, {"k": 16000.0}),
+            Element("damper", "damper", row, {"model": "mr-bouc-wen", "command": 3.0})),
+            (Output("seat", {"platform": 1.0}, "x"),))
+        simulate_structure(structure, record, 2.0)
+    notices = [w for w in caught if issubclass(w.category, CommandRangeWarning)]
+    # One when the design is made, one when the structure is built; none from the runs.
+    assert len(notices) == 2, [str(w.message) for w in notices]
+    assert all("above the range" in str(w.message) for w in notices)
+
+
 def test_divergence_is_a_simulation_error_naming_the_design(record):
     # c / m = 1e6 1/s with a forced 1.25 ms sub-step: explicit RK4 is unstable, by construction.
     with pytest.raises(SimulationError, match=r"Passive\(k=1000 N/m, c=1e\+06 N s/m\) diverged at t = .*\(substeps=4 or more\)"):

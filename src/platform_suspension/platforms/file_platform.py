@@ -295,5 +295,5 @@ def _unit(element, var: str) -> str:
     from ..simulation.structure import VALUE_UNITS
 
     if var == "command":
-        return element.suspension().command_unit or ""
+        return element.suspension(warn=False).command_unit or ""
     return VALUE_UNITS.get(var, "")

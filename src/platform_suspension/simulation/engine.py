@@ -115,8 +115,9 @@ def unit_structure(suspension, mass, axis: str = "x", weighting: str | None = No
     row = {"platform": 1.0, axis: -1.0}
     springs = Element("springs", "spring", row, {"k": float(suspension.k)}, count=SPRINGS_PER_UNIT)
     output = Output("platform", {"platform": 1.0}, axis, weighting=weighting or "")
-    return Structure(suspension.label(), ("platform",), [[_mass(mass)]], (axis,),
-                     (springs, damper_element(suspension, row)), (output,))
+    with command_range_notices_silenced():  # the design warned of its command when it was made
+        return Structure(suspension.label(), ("platform",), [[_mass(mass)]], (axis,),
+                         (springs, damper_element(suspension, row)), (output,))
 
 
 def default_substeps(suspension, mass: float, fs: float, level=None) -> int:

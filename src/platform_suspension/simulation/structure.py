@@ -20,6 +20,7 @@ The damper models are those of :mod:`platform_suspension.models` (``passive``, `
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import math
 from dataclasses import dataclass, field
@@ -152,23 +153,27 @@ class Element:
             return CUSTOM_MODEL_VALUES if self.custom_model else MODEL_VALUES[self.model]
         return KIND_VALUES[self.kind]
 
-    def suspension(self):
-        """The damper as a :mod:`platform_suspension.models` suspension object (its k unused)."""
-        from ..models import SUSPENSION_TYPES, DamperSuspension
+    def suspension(self, *, warn: bool = True):
+        """The damper as a :mod:`platform_suspension.models` suspension object (its k unused).
+
+        `warn` False: without the :class:`~platform_suspension.models.CommandRangeWarning` of a
+        command above its set's range, which a :class:`Structure` gives once, when it is built.
+        """
+        from ..models import SUSPENSION_TYPES, DamperSuspension, command_range_notices_silenced
 
         kwargs = {k: v for k, v in self.values.items() if k != "model"}
         if self.custom_model:
             kwargs.pop("force_scale", None)  # a factor on the element's force, not the model's
+            make, args = DamperSuspension, (self.model, 1.0)
+        else:
+            if self.model == "mr-lugre":
+                kwargs["n_dampers"] = 1
+            make, args = SUSPENSION_TYPES[self.model], (1.0,)
+        with contextlib.nullcontext() if warn else command_range_notices_silenced():
             try:
-                return DamperSuspension(self.model, 1.0, **kwargs)
+                return make(*args, **kwargs)
             except (InputError, TypeError) as exc:
                 raise InputError(f"element {self.name}: {exc}") from None
-        if self.model == "mr-lugre":
-            kwargs["n_dampers"] = 1
-        try:
-            return SUSPENSION_TYPES[self.model](1.0, **kwargs)
-        except (InputError, TypeError) as exc:
-            raise InputError(f"element {self.name}: {exc}") from None
 
 
 @dataclass(frozen=True)

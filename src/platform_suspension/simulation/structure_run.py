@@ -95,7 +95,7 @@ def _scheme_element(structure: Structure, e, substep_s: float, law: int = 0):
         ei[el.EI_COMMAND] = el.COMMAND_NONE
         p = end_stop.end_stop_vector(e.values["k"], e.values["gap"], e.values.get("c", 0.0))
         return ei, er, p
-    s = e.suspension()
+    s = e.suspension(warn=False)
     model = s.damper_model
     if e.custom_model and e.values.get("force_scale") is not None:
         er[el.ER_COUNT] = e.count * e.values["force_scale"]  # its force factor (the built-in MR's is in p)
@@ -153,7 +153,7 @@ def fastest_rate(structure: Structure) -> float:
             C = C + e.count * e.values["c_sky"] * np.outer(g, g)
         elif not e.linear:
             mass = 1.0 / float(g @ Minv @ g)
-            rates.append(e.suspension().fastest_rate(mass / e.count))
+            rates.append(e.suspension(warn=False).fastest_rate(mass / e.count))
     rates.append(math.sqrt(max(0.0, float(np.max(np.linalg.eigvals(Minv @ K).real)))))
     rates.append(float(np.max(np.abs(np.linalg.eigvals(Minv @ C)))))
     return max(rates)
@@ -396,7 +396,7 @@ def _batch_arrays(structure: Structure, columns: Mapping[str, np.ndarray], nd: i
         elif var is not None:
             i = shared.scheme_elements.index(e.name)
             ER[:, i, el.ER_LEVEL] = values
-            if _level_is_command(e.suspension().damper_model):
+            if _level_is_command(e.suspension(warn=False).damper_model):
                 ER[:, i, el.ER_ON] = values
     return Minv @ K, Minv @ C, ER, shared
 
