@@ -7,15 +7,14 @@ import sys
 from pathlib import Path
 
 import platform_suspension
-from platform_suspension._compiled import COMPILED_SOURCES, sources_digest
+from platform_suspension._compiled import compiled_sources, sources_digest
 
 PACKAGE = Path(platform_suspension.__file__).parent
 
 
 def _copy(tmp_path):
     root = tmp_path / "package"
-    for folder in COMPILED_SOURCES + ("report",):
-        shutil.copytree(PACKAGE / folder, root / folder, ignore=shutil.ignore_patterns("__pycache__", "data"))
+    shutil.copytree(PACKAGE, root, ignore=shutil.ignore_patterns("__pycache__", "data"))
     return root
 
 
@@ -23,9 +22,11 @@ def test_an_edit_of_a_compiled_source_names_a_new_folder_and_no_other_edit_does(
     root = _copy(tmp_path)
     before = sources_digest(root)
     assert before == sources_digest.__wrapped__(root)  # the same sources, the same key
-    with open(root / "report" / "tables.py", "a") as f:  # outside models/ and simulation/
-        f.write("\n# an edit\n")
-    assert sources_digest.__wrapped__(root) == before
+    for python_only in ("report/tables.py", "simulation/structure.py", "simulation/structure_run.py",
+                        "platforms/files.py"):
+        with open(root / python_only, "a") as f:
+            f.write("\n# an edit\n")
+        assert sources_digest.__wrapped__(root) == before, python_only
     with open(root / "simulation" / "element_laws.py", "a") as f:  # a file the scheme inlines
         f.write("\n# an edit\n")
     edited = sources_digest.__wrapped__(root)
@@ -33,6 +34,24 @@ def test_an_edit_of_a_compiled_source_names_a_new_folder_and_no_other_edit_does(
     with open(root / "models" / "bouc_wen.py", "a") as f:  # a model's law
         f.write("\n# an edit\n")
     assert sources_digest.__wrapped__(root) not in (before, edited)
+    # A file that starts to define a compiled function joins, with what it imports.
+    with open(root / "simulation" / "floor.py", "a") as f:
+        f.write("\nfrom .._compiled import jit\nfrom ..iso2631 import weightings\n\n\n@jit()\ndef _twice(x):\n"
+                "    return 2.0 * x\n")
+    names = {str(p.relative_to(root)) for p in compiled_sources(root)}
+    assert {"simulation/floor.py", "iso2631/__init__.py", "iso2631/weightings.py"} <= names
+
+
+def test_the_compiled_sources_are_the_compiled_code_and_what_it_imports():
+    names = {str(p.relative_to(PACKAGE)) for p in compiled_sources()}
+    # Each file that defines compiled functions, and the modules the scheme reads constants from.
+    assert {"simulation/scheme.py", "simulation/element_laws.py", "simulation/linear.py", "_compiled.py",
+            "models/bouc_wen.py", "models/lugre.py", "models/skyhook.py", "models/passive.py",
+            "models/end_stop.py", "models/damper_model.py"} <= names
+    # Not the Python above them: platforms as data, runs, results, the study, reports.
+    assert not {n for n in names if n.split("/")[0] in ("platforms", "study", "report", "cli", "excitation")}
+    assert not {"simulation/structure.py", "simulation/structure_run.py", "simulation/plate.py",
+                "simulation/engine.py"} & names
 
 
 #: After the kernels `make kernels` compiles, a run of every kind (a unit and its batch, MR and
