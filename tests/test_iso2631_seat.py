@@ -79,3 +79,22 @@ def test_bad_inputs_are_one_line_errors(call, text):
     with pytest.raises(InputError, match=text) as info:
         call()
     assert "\n" not in str(info.value)
+
+
+def test_a_resonance_below_a_high_pass_edge_is_not_read_from_the_neighbouring_bins():
+    """A 1.3 Hz oscillator on a floor high-passed at 1 Hz, 20 s at 0.4 Hz resolution: the H1 bins
+    on the filter's edge read the response of the bins above, so their peak says 0.8 Hz, in the
+    band the floor does not excite; over the bins the floor resolves the peak is at or above the
+    edge and flagged as the lower edge (the resonance lies there or below)."""
+    t = np.arange(int(40 * FS)) / FS
+    sos = ss.butter(8, 1.0, "highpass", fs=FS, output="sos")
+    f = np.linspace(0.5, 20.0, 20000)
+    true_peak = f[np.argmax(_analytic(f, 1.3, 0.3))]
+    for seed in range(4):
+        floor = ss.sosfiltfilt(sos, np.random.default_rng(seed).standard_normal(t.size))
+        _, seat, _ = ss.lsim(_oscillator(1.3, 0.3), floor, t)
+        h = transmissibility(seat[4000:12000], floor[4000:12000], FS, resolution_hz=0.4)
+        assert resonance(h).frequency_hz < 1.0
+        r = resonance(h, resolved_only=True)
+        assert r.frequency_hz >= 1.0 and r.edge == "lower"
+        assert true_peak <= r.frequency_hz + 0.4

@@ -50,9 +50,10 @@ def test_seat_test_seat_values_match_the_spectral_integral(tmp_path, capsys):
         wk2 = np.abs(weighting_response("Wk", f)) ** 2
         expected = math.sqrt(np.trapezoid(np.abs(_seat_transmissibility(f)) ** 2 * wk2 * g, f) / np.trapezoid(wk2 * g, f))
         assert doc["classes"][name]["seat_value"] == pytest.approx(expected, rel=0.05)
-        # The resonance of the estimate near the transfer function's peak.
+        # No end-stop contact: the run followed the seat's transfer function, whose peak it reports.
         peak = f[np.argmax(np.abs(_seat_transmissibility(f)))]
-        assert doc["classes"][name]["resonance_frequency_hz"] == pytest.approx(peak, rel=0.1)
+        assert doc["classes"][name]["resonance_method"] == "transfer function"
+        assert doc["classes"][name]["resonance_frequency_hz"] == pytest.approx(peak, rel=2e-3)
     assert "EM6" in out and "SEAT" in out
 
 
@@ -148,7 +149,10 @@ def test_seat_simulation_reports_its_resonance(tmp_path, capsys):
     assert code == 0, err
     seat = json.loads(path.read_text())["outputs"]["seat"]
     f = np.linspace(0.5, 20.0, 4000)
-    assert seat["resonance_frequency_hz"] == pytest.approx(f[np.argmax(np.abs(_seat_transmissibility(f)))], rel=0.1)
+    t = np.abs(_seat_transmissibility(f))
+    assert seat["resonance_method"] == "transfer function"
+    assert seat["resonance_frequency_hz"] == pytest.approx(f[np.argmax(t)], rel=3e-3)
+    assert seat["resonance_transmissibility"] == pytest.approx(t.max(), rel=1e-5)
 
 
 def _csv(tmp_path, fs, z):

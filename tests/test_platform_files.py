@@ -117,6 +117,66 @@ def test_seat_steady_state_matches_its_transfer_function():
         assert np.sqrt(np.mean(a * a) / np.mean(base * base)) == pytest.approx(expected, rel=5e-4)
 
 
+def test_the_transmissibility_is_the_transfer_function_of_the_file():
+    """The unit's against the study's Eq. 1-2 (platforms.spectral), the seat's against its M, K, C
+    written out here; a platform with a non-linear element has none."""
+    from platform_suspension.platforms.spectral import passive_unit_response
+
+    f = np.geomspace(0.3, 40.0, 50)
+    expected, _ = passive_unit_response(f, K_UNIT, C_UNIT, MASS_UNIT)
+    np.testing.assert_allclose(load_platform("unit").transmissibility(f, "platform"), expected, rtol=1e-12)
+    M = np.diag([20.0, 60.0])
+    K = np.array([[12000.0 + 60000.0, -60000.0], [-60000.0, 60000.0]])
+    C = np.array([[800.0 + 1500.0, -1500.0], [-1500.0, 1500.0]])
+    seat = load_platform("seat")
+    with pytest.raises(InputError, match="element end_stops is not linear"):
+        seat.transmissibility(f, "seat")
+    import dataclasses
+
+    linear = dataclasses.replace(seat, elements=tuple(e for e in seat.elements if e.linear))
+    for fi, t in zip(f, linear.transmissibility(f, "seat")):
+        w = 2 * math.pi * fi
+        r = np.linalg.solve(K + 1j * w * C - w * w * M, -M @ np.ones(2))
+        assert t == pytest.approx(1.0 - w * w * r[1], rel=1e-12)
+
+
+def test_the_two_unit_file_is_the_two_units(record):
+    """The packaged two-unit platform (the lower part in x carrying the upper part in y) is the
+    study's two units side by side: each output is the unit of simulate() in its direction, with
+    the masses and spring counts of the study file."""
+    from platform_suspension.study.definition import load_study, paper_study_file
+
+    study = load_study(paper_study_file("two-unit"))
+    platform = load_platform("two_unit")
+    assert np.diag(platform.mass_matrix).tolist() == [study.directions[a].mass_kg for a in "xy"]
+    assert [platform.element(f"springs_{a}").count for a in "xy"] == [study.directions[a].springs for a in "xy"]
+    # The study's passive optima (the file's values), and semi-active units: one scheme locates
+    # each switching element's switches in the sub-steps the whole platform shares, so a switch
+    # of one unit splits the other's step, a difference within the scheme's own error.
+    semi_active = {"damper_x.model": "mr-bouc-wen", "damper_x.command": 1.08, "springs_x.k": 3005.4,
+                   "damper_y.model": "skyhook", "damper_y.c_sky": 2500.0}
+    cases = ((platform, Passive(K_UNIT, C_UNIT), Passive(3691.4, 1169.1), 1e-12),
+             (platform.with_values(semi_active), MRBoucWen(3005.4, 1.08), Skyhook(3691.4, 2500.0), 1e-4))
+    for structure, unit_x, unit_y, tolerance in cases:
+        run = simulate_structure(structure, record, 20.0, start_s=10.0)
+        m = run.metrics().outputs
+        for axis, unit, mass in (("x", unit_x, 220.0), ("y", unit_y, 170.0)):
+            ref = simulate(unit, mass, record.axis(axis), 20.0, start=10.0).metrics()
+            assert m[f"seat_{axis}"].weighted_rms_acceleration_m_s2 == pytest.approx(ref.weighted_rms_acceleration,
+                                                                                     rel=tolerance)
+            assert m[f"seat_{axis}"].rms_travel_m == pytest.approx(ref.rms_relative_displacement, rel=tolerance)
+    # The resonance of a linear design is its transfer function's peak; a semi-active one's the
+    # run's estimate, over the bins the 1 Hz high-pass leaves resolved.
+    passive = simulate_structure(platform, record, 20.0, start_s=10.0)
+    r, method = passive.resonance("seat_x")
+    f = np.geomspace(0.5, 20.0, 200001)
+    t = np.abs(load_platform("unit").transmissibility(f, "platform"))
+    assert method == "transfer function" and r.frequency_hz == pytest.approx(f[np.argmax(t)], rel=1e-4)
+    assert r.transmissibility == pytest.approx(t.max(), rel=1e-9)
+    estimate, method = run.resonance("seat_x")
+    assert method == "H1 estimate" and estimate.frequency_hz >= 1.0
+
+
 def _stop_force(d, dd, k, gap, c):
     if d > gap:
         return max(0.0, k * (d - gap) + c * dd)

@@ -40,7 +40,7 @@ def seat_test(platform, params, output, classes, duration, seed, json_path) -> N
     from ..report import with_provenance
     from ..report.tables import stdout_console
     from ..simulation.structure_run import simulate_structure
-    from .simulate_platform import parse_element_values, resonance_entry
+    from .simulate_platform import parse_element_values, resonance_entry, resonance_text
 
     if json_path is not None:
         from .._io import check_output_path
@@ -78,7 +78,7 @@ def seat_test(platform, params, output, classes, duration, seed, json_path) -> N
             "floor_weighted_rms_acceleration_m_s2": float(weighted_rms(floor, run.fs, "Wk")),
             "weighted_rms_acceleration_m_s2": o.weighted_rms_acceleration_m_s2,
             "seat_value": seat_value(seat, floor, run.fs),
-            **resonance_entry(seat, floor, run.fs),
+            **resonance_entry(run, out),
             "peak_travel_m": o.peak_travel_m,
             "end_stop_contacts": {s: metrics.elements[s].contacts for s in stops},
         }
@@ -101,7 +101,7 @@ def seat_test(platform, params, output, classes, duration, seed, json_path) -> N
     for name, r in rows.items():
         table.add_row(name, f"{r['floor_weighted_rms_acceleration_m_s2']:.3f}", f"{r['weighted_rms_acceleration_m_s2']:.3f}",
                       f"{r['seat_value']:.3f}",
-                      f"{r['resonance_frequency_hz']:.2f} (x{r['resonance_transmissibility']:.2f})",
+                      resonance_text(r),
                       f"{1e3 * r['peak_travel_m']:.1f}", str(sum(r["end_stop_contacts"].values())))
     console.print(table, soft_wrap=False)
     hits = [n for n, r in rows.items() if sum(r["end_stop_contacts"].values())]

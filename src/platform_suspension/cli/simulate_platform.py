@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 import warnings
+from typing import Mapping
 
 from ..errors import InputError, SimulationError
 
@@ -37,16 +38,24 @@ def parse_element_values(items: tuple[str, ...]) -> dict[str, object]:
     return dict(sorted(values.items(), key=lambda kv: not kv[0].endswith(".model")))
 
 
-def resonance_entry(output_acceleration, floor_acceleration, fs: float) -> dict:
-    """The resonance of an output's transmissibility over its floor's (H1 estimate, 0.5-20 Hz, or
-    up to the Nyquist frequency): ``resonance_frequency_hz``, ``resonance_transmissibility``."""
-    from ..iso2631 import resonance, transmissibility
+def resonance_entry(run, output: str) -> dict:
+    """An output's resonance (:meth:`~platform_suspension.simulation.structure_results.StructureRun.resonance`):
+    ``resonance_frequency_hz``, ``resonance_transmissibility`` and ``resonance_method``."""
+    r, method = run.resonance(output)
+    entry = {"resonance_frequency_hz": r.frequency_hz, "resonance_transmissibility": r.transmissibility,
+             "resonance_method": method}
+    if r.edge:
+        entry["resonance_on_band_edge"] = r.edge
+    return entry
 
-    duration = len(floor_acceleration) / fs
-    # Resolution: at least eight averages of the estimate over the run, at most 0.1 Hz.
-    h = transmissibility(output_acceleration, floor_acceleration, fs, resolution_hz=max(0.1, 8.0 / duration))
-    r = resonance(h, (0.5, min(20.0, 0.45 * fs)))
-    return {"resonance_frequency_hz": r.frequency_hz, "resonance_transmissibility": r.transmissibility}
+
+def resonance_text(entry: Mapping) -> str:
+    """``1.29 (x2.04)``; ``<=1.20`` or ``>=20.00`` where the peak is on the lower or upper edge of
+    the band searched (the resonance may lie beyond it); ``-`` without one."""
+    if "resonance_frequency_hz" not in entry:
+        return "-"
+    mark = {"lower": "<=", "upper": ">="}.get(entry.get("resonance_on_band_edge", ""), "")
+    return f"{mark}{entry['resonance_frequency_hz']:.2f} (x{entry['resonance_transmissibility']:.2f})"
 
 
 def simulate_platform(platform, params, excitation, fs, units, columns, start, duration, highpass, substeps,
@@ -108,7 +117,7 @@ def simulate_platform(platform, params, excitation, fs, units, columns, start, d
             moving = floors[name].weighted_rms_acceleration_m_s2 > 0
             entry["seat_value"] = (o.factor * seat_value(run.acceleration(name), floor_acc, run.fs, o.weighting)
                                    if moving else None)
-            entry.update(resonance_entry(run.acceleration(name), floor_acc, run.fs) if moving else {})
+            entry.update(resonance_entry(run, name) if moving else {})
         outputs[name] = entry
     elements = {name: e.to_dict() for name, e in metrics.elements.items()}
     for name, e in metrics.elements.items():
@@ -159,8 +168,7 @@ def simulate_platform(platform, params, excitation, fs, units, columns, start, d
         seat = entry.get("seat_value")
         table.add_row(name, f"{entry['weighting']} ({entry['axis']})", f"{entry['weighted_rms_acceleration_m_s2']:.4f}",
                       "-" if floor is None else f"{floor:.4f}", "-" if seat is None else f"{seat:.3f}",
-                      "-" if "resonance_frequency_hz" not in entry else
-                      f"{entry['resonance_frequency_hz']:.2f} (x{entry['resonance_transmissibility']:.2f})",
+                      resonance_text(entry),
                       f"{1e3 * entry['rms_travel_m']:.3f}", f"{1e3 * entry['peak_travel_m']:.3f}")
     console.print(table, soft_wrap=False)
     table = Table(show_header=True, header_style="bold")

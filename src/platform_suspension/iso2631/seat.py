@@ -104,11 +104,14 @@ class Transmissibility:
         Complex H1(f) = G_fs(f) / G_ff(f) [-].
     coherence : numpy.ndarray
         Ordinary coherence of floor and seat [-], 0 to 1.
+    floor_psd : numpy.ndarray or None
+        The floor's auto-spectrum G_ff [(m/s^2)^2/Hz] the estimate divides by.
     """
 
     frequency_hz: np.ndarray
     response: np.ndarray
     coherence: np.ndarray
+    floor_psd: np.ndarray | None = None
 
     @property
     def magnitude(self) -> np.ndarray:
@@ -167,7 +170,7 @@ def transmissibility(seat, floor, fs: float, resolution_hz: float = DEFAULT_RESO
     with np.errstate(divide="ignore", invalid="ignore"):
         response = np.where(g_ff > 0, g_fs / g_ff, np.nan + 0j)
         coherence = np.where((g_ff > 0) & (g_ss > 0), np.abs(g_fs) ** 2 / (g_ff * g_ss), np.nan)
-    return Transmissibility(f, response, coherence)
+    return Transmissibility(f, response, coherence, g_ff)
 
 
 @dataclass(frozen=True)
@@ -180,13 +183,18 @@ class Resonance:
         Resonance frequency f_r [Hz].
     transmissibility : float
         |H(f_r)| = a_seat(f_r) / a_floor(f_r) [-].
+    edge : {"", "lower", "upper"}
+        The peak lies on the lower or upper edge of the frequencies searched (or of those
+        resolved): the resonance may lie beyond it.
     """
 
     frequency_hz: float
     transmissibility: float
+    edge: str = ""
 
 
-def resonance(result: Transmissibility, band_hz: tuple[float, float] = (0.5, 20.0)) -> Resonance:
+def resonance(result: Transmissibility, band_hz: tuple[float, float] = (0.5, 20.0), *,
+              resolved_only: bool = False) -> Resonance:
     """Resonance frequency of a transmissibility and its value there.
 
     The peak of |H| over `band_hz`, refined by the parabola through the peak bin and its two
@@ -199,6 +207,14 @@ def resonance(result: Transmissibility, band_hz: tuple[float, float] = (0.5, 20.
     band_hz : tuple of float, default (0.5, 20)
         Frequencies searched [Hz] (ISO 7096 tests seats over 1-20 Hz; the resonance of a
         suspension seat lies near 1-3 Hz).
+    resolved_only : bool, default False
+        Search only the bins whose floor auto-spectrum is at least half of each neighbour's. The
+        Hann window passes about a quarter of a neighbouring bin's power into a bin's estimate, so
+        where the floor rises steeply (the edge of a record's high-pass, the flank of a strong
+        line) a bin below half its neighbour's holds less of its own content than it reads from
+        the neighbour: H1 there is mostly the response at another frequency, and its peak a
+        resonance the platform does not have. The peak found is then often on the lowest
+        resolved bin (``edge="lower"``): the resonance lies there or below.
 
     Returns
     -------
@@ -217,13 +233,18 @@ def resonance(result: Transmissibility, band_hz: tuple[float, float] = (0.5, 20.
     lower, upper = (float(v) for v in band_hz)
     f = result.frequency_hz
     magnitude = result.magnitude
-    inside = np.flatnonzero((f >= lower) & (f <= upper) & np.isfinite(magnitude))
+    usable = (f >= lower) & (f <= upper) & np.isfinite(magnitude)
+    if resolved_only and result.floor_psd is not None:
+        g = np.asarray(result.floor_psd, dtype=float)
+        neighbour = np.maximum(np.concatenate(([0.0], g[:-1])), np.concatenate((g[1:], [0.0])))
+        usable &= g >= 0.5 * neighbour
+    inside = np.flatnonzero(usable)
     if inside.size < 3:
         raise InputError(f"the band {lower:g}-{upper:g} Hz holds {inside.size} frequencies of the transmissibility; "
                          "widen the band or refine the resolution")
     i = int(inside[np.argmax(magnitude[inside])])
     if i - 1 not in inside or i + 1 not in inside:  # a peak on the band's edge: no refinement
-        return Resonance(float(f[i]), float(magnitude[i]))
+        return Resonance(float(f[i]), float(magnitude[i]), "lower" if i - 1 not in inside else "upper")
     y0, y1, y2 = magnitude[i - 1], magnitude[i], magnitude[i + 1]
     curvature = y0 - 2.0 * y1 + y2
     shift = 0.5 * (y0 - y2) / curvature if curvature < 0 else 0.0

@@ -29,7 +29,7 @@ def plot_output_transmissibility(run, output: str, resolution_hz: float | None =
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from ..iso2631 import resonance, seat_value, transmissibility
+    from ..iso2631 import seat_value, transmissibility
 
     structure = run.structure
     o = next(x for x in structure.outputs if x.name == output)
@@ -39,14 +39,19 @@ def plot_output_transmissibility(run, output: str, resolution_hz: float | None =
         resolution_hz = max(0.1, 8.0 * run.fs / floor.size)
     h = transmissibility(seat, floor, run.fs, resolution_hz=resolution_hz)
     top = min(20.0, 0.45 * run.fs)
-    r = resonance(h, (0.5, top))
+    r, method = run.resonance(output)
     band = (h.frequency_hz >= 0.3) & (h.frequency_hz <= 2 * top)
     sound = band & (h.coherence >= MIN_COHERENCE)
     fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.0))
-    left.loglog(h.frequency_hz[band], np.where(sound[band], h.magnitude[band], np.nan), color="#4c72b0")
+    left.loglog(h.frequency_hz[band], np.where(sound[band], h.magnitude[band], np.nan), color="#4c72b0",
+                label="H1 estimate of the run")
+    if method == "transfer function":
+        f = np.geomspace(0.3, 2 * top, 800)
+        left.loglog(f, np.abs(run.linear_structure().transmissibility(f, output)), color="0.2", lw=0.8, ls="--",
+                    label="transfer function")
     left.axhline(1.0, color="0.6", lw=0.8)
     left.plot([r.frequency_hz], [r.transmissibility], "o", color="#c44e52",
-              label=f"resonance {r.frequency_hz:.2f} Hz, x{r.transmissibility:.2f}")
+              label=f"resonance {r.frequency_hz:.2f} Hz, x{r.transmissibility:.2f} ({method})")
     left.set_xlabel("frequency [Hz]")
     left.set_ylabel(f"|{output} / floor {o.axis}| [-]")
     left.set_title(f"Transmissibility (H1, coherence >= {MIN_COHERENCE:g}); "

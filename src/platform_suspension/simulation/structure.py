@@ -428,6 +428,39 @@ class Structure:
         w2 = np.linalg.eigvals(np.linalg.solve(self.mass_matrix, K)).real
         return np.sqrt(np.clip(np.sort(w2), 0.0, None)) / (2.0 * math.pi)
 
+    def transmissibility(self, frequency_hz, output: str) -> np.ndarray:
+        """Transmissibility of an all-linear design: an output's absolute acceleration over the
+        base acceleration along the output's axis, at `frequency_hz` [Hz] (complex [-]).
+
+        With ``b'' = exp(j w t)`` along axis a, the relative coordinates ``r = R exp(j w t)``
+        obey ``(K - w^2 M + j w C) R = -M E_a`` (module docstring) and the output
+        ``o . r'' + (o . E_a) b''`` gives ``T = o . E_a - w^2 o . R``; for the unit
+        ``(4k + j w c) / (4k - m w^2 + j w c)`` (the study's Eq. 1-2).
+
+        Raises
+        ------
+        InputError
+            A non-linear element (its force is no transfer function), an unknown output, or an
+            output whose axis the base does not move in.
+        """
+        nonlinear = [e.name for e in self.elements if not e.linear]
+        if nonlinear:
+            raise InputError(f"element {nonlinear[0]} is not linear, so the platform has no transfer function; "
+                             "estimate it from a run (iso2631.transmissibility)")
+        names = [o.name for o in self.outputs]
+        if output not in names:
+            raise InputError(f"no output {output!r}; the platform has {', '.join(names)}")
+        o = self.outputs[names.index(output)]
+        if o.axis not in self.base:
+            raise InputError(f"output {output!r} is along {o.axis}, which the base does not move in")
+        row = self.coordinate_row(o.acceleration)
+        rigid = self.rigid_motion[:, self.base.index(o.axis)]
+        w = 2.0 * math.pi * np.atleast_1d(np.asarray(frequency_hz, dtype=float))
+        dynamic = (self.stiffness_matrix()[None] - w[:, None, None] ** 2 * self.mass_matrix[None]
+                   + 1j * w[:, None, None] * self.damping_matrix()[None])
+        relative = np.linalg.solve(dynamic, np.broadcast_to(-(self.mass_matrix @ rigid), (w.size, rigid.size))[..., None])
+        return row @ rigid - w ** 2 * (relative[..., 0] @ row)
+
     def stiffness_matrix(self) -> np.ndarray:
         """K of the springs [N/m, N/rad]."""
         return self._matrix("k", lambda e: e.kind == "spring")

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass, field
 from types import MappingProxyType
 from typing import Mapping
@@ -174,6 +175,59 @@ class StructureRun:
 
     def _index(self, output: str) -> int:
         return [o.name for o in self.structure.outputs].index(output)
+
+    def linear_structure(self):
+        """The structure whose transfer function this run followed, or None: the structure itself
+        when its elements are all linear; its linear elements alone when the others are end stops
+        that never made contact (no force inside their gap); None for any other run."""
+        s = self.structure
+        untouched = {e.name for e in s.elements if e.kind == "end-stop" and e.name in self.scheme_elements
+                     and self.element_stats[self.scheme_elements.index(e.name), 3] == 0}
+        if not all(e.linear or e.name in untouched for e in s.elements):
+            return None
+        return s if not untouched else dataclasses.replace(s, elements=tuple(e for e in s.elements if e.linear))
+
+    def resonance(self, output: str, band_hz: tuple[float, float] | None = None):
+        """An output's resonance over the base axis it is weighted for: ``(Resonance, method)``.
+
+        A design whose elements are all linear has a transfer function
+        (:meth:`~.structure.Structure.transmissibility`): its peak, exact (``"transfer
+        function"``); so has a run whose only other elements are end stops that never made
+        contact (:meth:`linear_structure`). Any other run:
+        the peak of its H1 estimate
+        (:func:`~platform_suspension.iso2631.transmissibility`, at least eight averages over the
+        run and at most 0.1 Hz resolution) over the bins the floor resolves
+        (:func:`~platform_suspension.iso2631.resonance`, ``resolved_only``; ``"H1 estimate"``).
+
+        Parameters
+        ----------
+        output : str
+        band_hz : (float, float), optional
+            Frequencies searched [Hz]; default 0.5 Hz to 20 Hz or 0.45 fs.
+
+        Returns
+        -------
+        Resonance, str
+        """
+        from scipy.optimize import minimize_scalar
+
+        from ..iso2631 import Resonance, resonance, transmissibility
+
+        lower, upper = band_hz or (0.5, min(20.0, 0.45 * self.fs))
+        s = self.linear_structure()
+        if s is not None:
+            f = np.geomspace(lower, upper, 4001)
+            magnitude = np.abs(s.transmissibility(f, output))
+            i = int(np.argmax(magnitude))
+            if 0 < i < f.size - 1:  # the peak between the grid's neighbours
+                best = minimize_scalar(lambda x: -abs(s.transmissibility(x, output)[0]), bounds=(f[i - 1], f[i + 1]),
+                                       method="bounded", options={"xatol": 1e-9})
+                return Resonance(float(best.x), float(-best.fun)), "transfer function"
+            return Resonance(float(f[i]), float(magnitude[i]), "lower" if i == 0 else "upper"), "transfer function"
+        o = self.structure.outputs[self._index(output)]
+        floor = self.base_acceleration[self.structure.base.index(o.axis)]
+        h = transmissibility(self.acceleration(output), floor, self.fs, resolution_hz=max(0.1, 8.0 * self.fs / floor.size))
+        return resonance(h, (lower, upper), resolved_only=True), "H1 estimate"
 
     def metrics(self) -> StructureMetrics:
         """Each output's weighted RMS acceleration (exact weighting) and travel, each element's
