@@ -231,6 +231,9 @@ def test_end_stops_match_a_fine_step_reference():
     # A row a rigid motion with the base does not cancel: the spring would hold the platform's
     # rigid motion with the floor.
     (lambda d: d["elements"]["suspension_spring"].update(coordinate={"frame": 1.0}), "rigid"),
+    # A point's total value takes each axis once.
+    (lambda d: d["outputs"].update(frame={"acceleration": {"frame": 1.0}, "axis": "z", "point": "seat"},
+                                   seat={**d["outputs"]["seat"], "point": "seat"}), "both along z"),
 ])
 def test_bad_platform_files_name_the_problem(change, message):
     doc = tomllib.loads(platform_path("seat").read_text())

@@ -178,3 +178,50 @@ def test_default_substeps_respect_the_end_stops_stiffness():
     rate = np.sqrt((5e6 + 12000.0 + 60000.0) / 20.0)
     assert rate / (400.0 * n) <= MAX_STEP_RATE_PRODUCT
     assert n > default_substeps(load_platform("seat"), 400.0)
+
+
+def test_the_seat_point_of_the_two_unit_file_totals_both_units(tmp_path, capsys):
+    """The two-unit file's seat_x and seat_y are one point: simulate --platform and a study of one
+    of its outputs give the seat's total value from both axes (Eq. 30), each axis the unit run of
+    simulate() in its direction."""
+    from platform_suspension.models import Passive
+    from platform_suspension.simulation import simulate
+
+    record = default_record()
+    a_x = simulate(Passive(4119.7, 1108.8), 220.0, record.axis("x"), 20.0, start=10.0).metrics()
+    a_y = simulate(Passive(3691.4, 1169.1), 170.0, record.axis("y"), 20.0, start=10.0).metrics()
+    path = tmp_path / "two_unit.json"
+    code, out, err = _run(["simulate", "--platform", "two_unit", "--json", str(path)], capsys)
+    assert code == 0, err
+    seat = json.loads(path.read_text())["points"]["seat"]
+    expected = np.hypot(a_x.weighted_rms_acceleration, a_y.weighted_rms_acceleration)
+    assert seat["outputs"] == ["seat_x", "seat_y"]
+    assert seat["total_value_m_s2"] == pytest.approx(expected, rel=1e-12)
+    assert "vibration total value at seat (seat_x, seat_y)" in out
+    # A study of seat_y alone: its optimum's a_w beside the x unit's at the file's values.
+    study_file = tmp_path / "two_unit_y.toml"
+    study_file.write_text('''
+[study]
+name = "two-unit-y"
+platform = "two_unit"
+weight = 0.9
+integration_time_s = 20.0
+window_start_s = 10.0
+
+[platform]
+output = "seat_y"
+
+[suspensions.passive]
+springs_y.k = [3000.0, 6000.0]
+damper_y.c = [200.0, 2500.0]
+
+[optimiser]
+population_size = 6
+max_generations = 4
+polish = false
+''')
+    result = run_study(load_study(study_file))
+    case, = result.cases
+    total, = result.total_values
+    assert total.a_v_m_s2 == pytest.approx(np.hypot(a_x.weighted_rms_acceleration,
+                                                    case.weighted_rms_acceleration_m_s2), rel=1e-9)

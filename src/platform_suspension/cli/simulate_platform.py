@@ -65,7 +65,7 @@ def simulate_platform(platform, params, excitation, fs, units, columns, start, d
     from rich.table import Table
 
     from ..excitation import removal_note
-    from ..iso2631 import seat_value
+    from ..iso2631 import comfort_class, seat_value
     from ..models import CommandRangeWarning
     from ..platforms.files import load_platform
     from ..report.tables import stdout_console
@@ -119,6 +119,8 @@ def simulate_platform(platform, params, excitation, fs, units, columns, start, d
                                    if moving else None)
             entry.update(resonance_entry(run, name) if moving else {})
         outputs[name] = entry
+    points = {p: {"outputs": list(metrics.points[p]), "total_value_m_s2": v, "comfort": comfort_class(v)}
+              for p, v in metrics.total_values().items()}
     elements = {name: e.to_dict() for name, e in metrics.elements.items()}
     for name, e in metrics.elements.items():
         if getattr(e, "contacts", 0):
@@ -139,6 +141,7 @@ def simulate_platform(platform, params, excitation, fs, units, columns, start, d
             "duration_s": duration,
             "substeps": run.substeps,
             "outputs": outputs,
+            **({"points": points} if points else {}),
             "elements": elements,
             "warnings": warning_list + notes,
         }, record=record, platform=structure))
@@ -171,6 +174,9 @@ def simulate_platform(platform, params, excitation, fs, units, columns, start, d
                       resonance_text(entry),
                       f"{1e3 * entry['rms_travel_m']:.3f}", f"{1e3 * entry['peak_travel_m']:.3f}")
     console.print(table, soft_wrap=False)
+    for p, entry in points.items():
+        console.print(f"vibration total value at {escape(p)} ({', '.join(entry['outputs'])}): a_V = "
+                      f"{entry['total_value_m_s2']:.4f} m/s^2, {entry['comfort']}")
     table = Table(show_header=True, header_style="bold")
     for column in ("element", "kind", "RMS deflection [mm]", "peak deflection [mm]", "peak force [N]", "contacts"):
         table.add_column(escape(column), justify="left" if column in ("element", "kind") else "right")

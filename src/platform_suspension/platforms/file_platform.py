@@ -273,6 +273,13 @@ class FilePlatform:
         out = metrics.outputs[self.output]
         extra = {"fixed": dict(case.fixed),
                  "elements": {name: e.to_dict() for name, e in metrics.elements.items()}}
+        # The objective output's point: its other axes' outputs with this design, for the point's
+        # total value (the objective's own value as the optimisation found it).
+        point = metrics.points[o.point]
+        if len(point) > 1:
+            axes = {metrics.outputs[name].axis: metrics.outputs[name].weighted_rms_acceleration_m_s2 for name in point}
+            axes[o.axis] = float(result.objectives["f_acc"])
+            extra["point"] = {"name": o.point, "outputs": list(point), "weighted_rms_acceleration_m_s2": axes}
         outcome = CaseOutcome(
             case=case, parameters=MappingProxyType(dict(result.parameters)),
             units=MappingProxyType(dict(zip(result.variables, result.units))),

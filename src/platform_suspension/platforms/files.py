@@ -14,8 +14,10 @@ The file's sections (the units are SI; a rotation's in rad, kg m^2, N m/rad):
     that model's values (:data:`platform_suspension.simulation.structure.MODEL_VALUES`).
 ``[outputs.NAME]``
     ``acceleration`` (the point, ``{ occupant = 1.0 }``), ``axis`` (``x``, ``y`` or ``z``: its
-    ISO 2631-1 weighting), optional ``factor``, ``travel`` and ``weighting`` (another ISO 2631-1
-    weighting than its axis's, e.g. ``"Wc"`` for a seat back).
+    ISO 2631-1 weighting), optional ``factor``, ``travel``, ``weighting`` (another ISO 2631-1
+    weighting than its axis's, e.g. ``"Wc"`` for a seat back) and ``point`` (the outputs of one
+    point, an axis each, give its vibration total value: ``point = "seat"`` on ``seat_x`` and
+    ``seat_y``).
 
 A vertical platform is written about its static equilibrium under gravity (the ride height a
 seat's adjustment sets): its springs are linear about it and its end stops' gaps measured from
@@ -36,7 +38,7 @@ from ..simulation.structure import Element, Output, Structure
 DATA_DIR = Path(__file__).parent / "data"
 _PLATFORM_KEYS = ("name", "title", "citation", "coordinates", "masses", "mass_matrix", "base")
 _ELEMENT_KEYS = ("kind", "coordinate", "count", "velocity")
-_OUTPUT_KEYS = ("acceleration", "axis", "factor", "travel", "weighting")
+_OUTPUT_KEYS = ("acceleration", "axis", "factor", "travel", "weighting", "point")
 
 
 def packaged_platforms() -> tuple[str, ...]:
@@ -152,6 +154,6 @@ def parse_platform(doc: Mapping, path: str = "") -> Structure:
             if key not in spec:
                 raise InputError(f"missing outputs.{name}.{key}; add it")
         outputs.append(Output(str(name), spec["acceleration"], str(spec["axis"]), spec.get("factor", 1.0),
-                              spec.get("travel"), str(spec.get("weighting", ""))))
+                              spec.get("travel"), str(spec.get("weighting", "")), str(spec.get("point", ""))))
     return Structure(str(head["name"]), tuple(coordinates), matrix, tuple(base), tuple(elements), tuple(outputs),
                      title=str(head.get("title", "")), citation=str(head.get("citation", "")), path=path)

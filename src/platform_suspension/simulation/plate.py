@@ -180,7 +180,7 @@ def plate_structure(suspension: PlateSuspension) -> Structure:
     with command_range_notices_silenced():  # the unit's own construction has warned of its command
         elements += [damper_element(getattr(suspension, d.axis), d.row(), d.name, d.count, d.share) for d in dampers]
         seat = attachment_jacobian([Attachment(axis, g.seat_point) for axis in PLATE_AXES], g.com)
-        outputs = [Output(name, dict(zip(PLATE_COORDINATES, row)), axis)
+        outputs = [Output(name, dict(zip(PLATE_COORDINATES, row)), axis, point="seat")
                    for name, axis, row in zip(SEAT_OUTPUTS, PLATE_AXES, seat)]
         return Structure("plate", PLATE_COORDINATES, plate_mass_matrix(g), tuple(PLATE_AXES), tuple(elements),
                          tuple(outputs), title=f"3-DOF plate (x, y, yaw), {g.name}, linearised in the yaw",

@@ -193,6 +193,9 @@ class Output:
         The travel tracked for it; default the point relative to the base, ``o . (q - E b)``.
     weighting : str
         Its ISO 2631-1 frequency weighting; default its axis's (Wd for x, y; Wk for z).
+    point : str
+        The point it is one axis of; the outputs of one point, an axis each, make its vibration
+        total value (ISO 2631-1 8.2.3, the study's Eq. 30). Default its own name.
     """
 
     name: str
@@ -201,6 +204,7 @@ class Output:
     factor: float = 1.0
     travel: Mapping[str, float] | None = None
     weighting: str = ""
+    point: str = ""
 
 
 @dataclass(frozen=True, eq=False)
@@ -264,6 +268,12 @@ class Structure:
             raise InputError("two elements share a name; give each element its own")
         if not self.outputs:
             raise InputError("a platform needs at least one output; add [outputs.NAME] with acceleration and axis")
+        seen = {}
+        for o in self.outputs:
+            other = seen.setdefault((o.point, o.axis), o.name)
+            if other != o.name:
+                raise InputError(f"outputs {other} and {o.name} of point {o.point!r} are both along {o.axis}; give a "
+                                 "point one output per axis")
         object.__setattr__(self, "_rigid", self._rigid_motion())
 
     # ------------------------------------------------------------------ checks
@@ -321,7 +331,8 @@ class Structure:
         weighting = str(o.weighting or AXIS_WEIGHTINGS[o.axis])
         if weighting not in WEIGHTINGS:
             raise InputError(f"{where}.weighting {weighting!r} is unknown; choose one of {', '.join(WEIGHTINGS)}")
-        return dataclasses.replace(o, acceleration=acc, factor=factor, travel=travel, weighting=weighting)
+        return dataclasses.replace(o, acceleration=acc, factor=factor, travel=travel, weighting=weighting,
+                                   point=str(o.point or o.name))
 
     def _split(self, row: Mapping[str, float]) -> tuple[np.ndarray, np.ndarray]:
         g = np.array([row.get(c, 0.0) for c in self.coordinates])
@@ -361,6 +372,13 @@ class Structure:
     def rigid_motion(self) -> np.ndarray:
         """E (n, m): the coordinates in a rigid motion with the base, ``q = E b``."""
         return self._rigid
+
+    def points(self) -> dict[str, tuple[str, ...]]:
+        """Each point's outputs (:attr:`Output.point`), in the file's order."""
+        out: dict[str, tuple[str, ...]] = {}
+        for o in self.outputs:
+            out[o.point] = out.get(o.point, ()) + (o.name,)
+        return out
 
     def element(self, name: str) -> Element:
         for e in self.elements:

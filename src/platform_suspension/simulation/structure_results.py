@@ -75,14 +75,26 @@ class ElementMetrics:
 
 @dataclass(frozen=True)
 class StructureMetrics:
-    """Every output's and element's metrics of one run."""
+    """Every output's and element's metrics of one run, and the points the outputs are axes of."""
 
     outputs: Mapping[str, OutputMetrics]
     elements: Mapping[str, ElementMetrics]
+    points: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
+
+    def total_values(self) -> dict[str, float]:
+        """The vibration total value of each point of more than one output, sqrt of the sum of
+        its outputs' squared weighted RMS accelerations (their factors included) [m/s^2] (ISO
+        2631-1 8.2.3, the study's Eq. 30)."""
+        return {p: float(np.sqrt(sum(self.outputs[o].weighted_rms_acceleration_m_s2 ** 2 for o in names)))
+                for p, names in self.points.items() if len(names) > 1}
 
     def to_dict(self) -> dict:
-        return {"outputs": {k: v.to_dict() for k, v in self.outputs.items()},
-                "elements": {k: v.to_dict() for k, v in self.elements.items()}}
+        totals = self.total_values()
+        out = {"outputs": {k: v.to_dict() for k, v in self.outputs.items()},
+               "elements": {k: v.to_dict() for k, v in self.elements.items()}}
+        if totals:
+            out["points"] = {p: {"outputs": list(self.points[p]), "total_value_m_s2": v} for p, v in totals.items()}
+        return out
 
 
 @dataclass(frozen=True, eq=False)
@@ -256,7 +268,8 @@ class StructureRun:
                     extra["contacts"] = int(self.element_stats[j, 3])
             elements[e.name] = ElementMetrics(e.kind, float(np.sqrt(np.mean(d * d))), float(np.max(np.abs(d))),
                                               **extra)
-        return StructureMetrics(MappingProxyType(outputs), MappingProxyType(elements))
+        return StructureMetrics(MappingProxyType(outputs), MappingProxyType(elements),
+                                MappingProxyType(self.structure.points()))
 
 
 @dataclass(frozen=True, eq=False)

@@ -156,8 +156,13 @@ def run_study(study, record=None, *, seed: int = 0, progress=None, compare=None)
 
     totals = []
     for name in study.suspension_names:
-        a = {c.direction: c.weighted_rms_acceleration_m_s2 for c in cases if c.suspension == name}
-        if set(a) != set(platform.directions):
+        a = {}
+        for c in cases:
+            if c.suspension == name:
+                # A platform file's objective output may be one axis of a point of several.
+                point = (c.extra or {}).get("point")
+                a.update(point["weighted_rms_acceleration_m_s2"] if point else {c.direction: c.weighted_rms_acceleration_m_s2})
+        if not set(platform.directions) <= set(a):
             continue  # a_V needs every direction of the seat
         a_v = total_value(a.get("x", 0.0), a.get("y", 0.0), a.get("z", 0.0), factors=study.total_value_factors)
         totals.append(TotalValue(name, float(a_v), comfort_class(a_v)))
