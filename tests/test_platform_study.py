@@ -86,6 +86,20 @@ def seat_result(tmp_path_factory):
     return run_study(load_study(path))
 
 
+def test_a_missing_platform_file_is_told_before_the_compiled_models_load():
+    """The error names the file; the process has not imported numba (the models' compiled laws
+    take seconds to load), nor the study's platform classes."""
+    import subprocess
+    import sys
+
+    code = ("import sys\nfrom platform_suspension.cli import main\ntry:\n"
+            "    main(['simulate', '--platform', 'nosuch.toml'])\nexcept SystemExit as e:\n"
+            "    print(e.code, 'numba' in sys.modules, 'platform_suspension.platforms.base' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.split() == ["2", "False", "False"]
+    assert "nosuch.toml" in out.stderr and "Traceback" not in out.stderr
+
+
 def test_seat_study_optimises_element_values(seat_result):
     cases = {c.suspension: c for c in seat_result.cases}
     assert set(cases) == {"passive", "semi-active"}

@@ -61,6 +61,9 @@ def resonance_text(entry: Mapping) -> str:
 def simulate_platform(platform, params, excitation, fs, units, columns, start, duration, highpass, substeps,
                       json_path, figures=None) -> None:
     """Simulate one design of a platform file and print each output's and element's metrics."""
+    from ..platforms.files import platform_path
+
+    platform_path(platform)  # a missing file is told before the models load (seconds)
     from rich.markup import escape
     from rich.table import Table
 

@@ -9,25 +9,34 @@ Any other ``platform`` is a platform file (:mod:`.files`: a path or a packaged n
 :class:`~.file_platform.FilePlatform`: a new platform is a data file.
 """
 
-from .base import (
-    MODEL_VARIABLES,
-    MR_MODELS,
-    OBJECTIVES,
-    VARIABLE_UNITS,
-    CaseOutcome,
-    Direction,
-    History,
-    OptimisationUnit,
-    OptimumRun,
-    SuspensionCase,
-)
-from .file_platform import FilePlatform
-from .plate import OBJECTIVE_NOTE as PLATE_OBJECTIVE_NOTE
-from .plate import PlateEvaluation, PlatePlatform, direction_view
-from .two_unit import TwoUnitEvaluation, TwoUnitPlatform
+# Each name loads its module on first use, so that reading a platform file (``.files``) imports
+# neither the study's platform classes nor the compiled models they use.
+_NAMES = {
+    **dict.fromkeys(("MODEL_VARIABLES", "MR_MODELS", "OBJECTIVES", "VARIABLE_UNITS", "CaseOutcome", "Direction",
+                     "History", "OptimisationUnit", "OptimumRun", "SuspensionCase"), "base"),
+    "FilePlatform": "file_platform",
+    "PLATE_OBJECTIVE_NOTE": "plate", "PlateEvaluation": "plate", "PlatePlatform": "plate", "direction_view": "plate",
+    "TwoUnitEvaluation": "two_unit", "TwoUnitPlatform": "two_unit",
+}
 
-#: Platform name (the study file's ``[study] platform``) -> platform class.
-PLATFORMS = {platform.name: platform for platform in (TwoUnitPlatform, PlatePlatform)}
+
+def __getattr__(name):
+    if name == "PLATFORMS":
+        from .plate import PlatePlatform
+        from .two_unit import TwoUnitPlatform
+
+        # Platform name (the study file's ``[study] platform``) -> platform class.
+        value = {platform.name: platform for platform in (TwoUnitPlatform, PlatePlatform)}
+    elif name in _NAMES:
+        import importlib
+
+        module = importlib.import_module(f".{_NAMES[name]}", __name__)
+        value = getattr(module, "OBJECTIVE_NOTE" if name == "PLATE_OBJECTIVE_NOTE" else name)
+    else:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    globals()[name] = value  # loaded once: later uses find it here
+    return value
+
 
 __all__ = [
     "CaseOutcome", "Direction", "FilePlatform", "History", "MODEL_VARIABLES", "MR_MODELS", "OBJECTIVES", "OptimisationUnit",
