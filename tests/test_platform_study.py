@@ -86,6 +86,22 @@ def seat_result(tmp_path_factory):
     return run_study(load_study(path))
 
 
+def test_the_figures_of_a_study_without_band_removal_say_so(tmp_path):
+    """The transmissibility and excitation figures name the record's processing as the tables do
+    (a record with only its mean and trend removed: no "0-0 Hz removed", no shaded band)."""
+    from platform_suspension.report.figures import plot_excitation
+    from platform_suspension.report.figures_suspension import plot_transmissibility
+
+    path = tmp_path / "seat_study.toml"
+    path.write_text(SEAT_STUDY.replace("[suspensions.passive]", "[excitation]\nhighpass_hz = 0.0\n\n"
+                                       "[suspensions.passive]").replace("max_generations = 6", "max_generations = 2"))
+    result = run_study(load_study(path))
+    ax = plot_transmissibility(result, "z").axes[0]
+    assert "no band removal" in ax.get_title() and "0-0 Hz" not in ax.get_title()
+    assert "band removed before integration" not in [t.get_text() for t in ax.get_legend().get_texts()]
+    assert "no band removal" in plot_excitation(result.record, ("z",))._suptitle.get_text()
+
+
 def test_a_missing_platform_file_is_told_before_the_compiled_models_load():
     """The error names the file; the process has not imported numba (the models' compiled laws
     take seconds to load), nor the study's platform classes."""

@@ -27,3 +27,13 @@ cp "$WORK/sizing/damper_sizing_x.png" "$OUT/damper_sizing_x.png"
 # The comfort-travel trade-off of the three suspensions in x.
 $BIN/platform-suspension pareto --suspension all --direction x --out "$WORK/pareto"
 cp "$WORK/pareto/pareto_x.png" "$OUT/pareto_x.png"
+
+# The seat on ISO 7096 class EM6 (its H1 transmissibility with its transfer function).
+$BIN/platform-suspension simulate --platform seat --excitation EM6 --highpass 0 --figures "$WORK/seat_em6" > /dev/null
+cp "$WORK/seat_em6/seat_seat_transmissibility.png" "$OUT/seat_em6_transmissibility.png"
+
+# The packaged seat study and the operator's day on the embedded record.
+$BIN/platform-suspension study run seat --out "$WORK/seat_study" > /dev/null
+cp "$WORK/seat_study/seat_figures/transmissibility_z.png" "$OUT/seat_transmissibility_z.png"
+$BIN/platform-suspension operator --out "$WORK/operator" > /dev/null
+cp "$WORK/operator/operator.png" "$OUT/operator.png"

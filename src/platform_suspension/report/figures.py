@@ -81,7 +81,9 @@ def plot_excitation(record, axes: Sequence[str] = ("x", "y"), window: tuple[floa
             ax.grid(True, alpha=0.3)
     if window is not None:
         grid[0, 0].legend(loc="upper right", fontsize=8)
-    fig.suptitle(f"Excitation: {record.name} (0-{record.highpass_hz:g} Hz removed before integration)", fontsize=10)
+    from ..excitation import removal_note
+
+    fig.suptitle(f"Excitation: {record.name} ({removal_note(record.highpass_hz)})", fontsize=10)
     return fig
 
 

@@ -74,8 +74,10 @@ def case_transmissibility(result, case, frequency=None):
 
 
 def _window_text(result) -> str:
+    from ..excitation import removal_note
+
     start, length = result.window
-    return f"window {start:g}-{start + length:g} s, 0-{result.record.highpass_hz:g} Hz removed"
+    return f"window {start:g}-{start + length:g} s, {removal_note(result.record.highpass_hz)}"
 
 
 def plot_transmissibility(result, direction: str) -> Figure:
@@ -100,13 +102,13 @@ def plot_transmissibility(result, direction: str) -> Figure:
         ax.loglog(f[keep], mag[keep], lw=1.1, color=colour_of(case.suspension, order),
                   label=f"{case.suspension} ({how})")
     ax.axhline(1.0, color=COLOURS["base"], lw=0.8, ls=":", label="rigid mount (|x/u| = 1)")
-    ax.axvspan(0.2, max(0.2, result.record.highpass_hz), color="0.85", alpha=0.6,
-               label="band removed before integration")
+    if result.record.highpass_hz > 0.2:
+        ax.axvspan(0.2, result.record.highpass_hz, color="0.85", alpha=0.6, label="band removed before integration")
     ax.set_xlabel("frequency [Hz]")
     ax.set_ylabel(f"transmissibility |x/u| in {direction} [-]")
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8, loc="lower left")
-    ax.set_title(f"Optimised suspensions, direction {direction}: transmissibility ({_window_text(result)})",
+    ax.set_title(f"Optimised suspensions, direction {direction}: transmissibility; {_window_text(result)}",
                  fontsize=10)
     return fig
 
