@@ -228,8 +228,17 @@ def test_estimated_transmissibility_matches_the_passive_analytic_one():
     rng = np.random.default_rng(7)
     rec = from_arrays(400.0, x=rng.normal(size=400 * 120), name="white")
     run = simulate(Passive(4000.0, 800.0), 220.0, rec.axis("x"), 100.0, start=10.0)
-    f, h, coh = estimated_transmissibility(run.base_displacement, run.displacement, 400.0)
-    band = (f > 3.0) & (f < 20.0)  # 0.25 Hz resolution: the resonance peak itself is smeared
+    floor = rec.axis("x").window(10.0, 100.0).acceleration[:run.time.size]
+    f, h, coh = estimated_transmissibility(floor, run.acceleration, 400.0)
+    # 0.25 Hz resolution: the resonance peak itself is smeared; above, the outputs' interval
+    # means (a few per cent at 45 Hz).
+    band = (f > 3.0) & (f < 45.0)
     t, _ = passive_unit_response(f[band], 4000.0, 800.0, 220.0)
-    np.testing.assert_allclose(h[band], np.abs(t), rtol=0.05)
+    np.testing.assert_allclose(h[band], np.abs(t), rtol=0.07)
     assert np.all(coh[band] > 0.95)
+    # The displacements' ratio: the floor's integrated displacement and the scheme's integration
+    # of its acceleration differ by more than the platform's motion above 20 Hz.
+    f, h, _ = estimated_transmissibility(run.base_displacement, run.displacement, 400.0)
+    high = (f > 25.0) & (f < 45.0)
+    t, _ = passive_unit_response(f[high], 4000.0, 800.0, 220.0)
+    assert np.max(h[high] / np.abs(t)) > 2.0

@@ -25,13 +25,16 @@ from .figures import COLOURS, colour_of
 MIN_COHERENCE = 0.5
 
 
-def estimated_transmissibility(base_displacement, displacement, fs: float, segment_s: float = 4.0):
+def estimated_transmissibility(base, platform, fs: float, segment_s: float = 4.0):
     """Welch H1 estimate of the transmissibility |x/u| from two histories.
 
     Parameters
     ----------
-    base_displacement, displacement : array_like
-        Floor displacement u and platform displacement x over the window [m].
+    base, platform : array_like
+        Floor and platform motion over the window, both accelerations [m/s^2] (or both
+        displacements [m]: the same ratio for a linear system; but a platform displacement made of
+        the floor's integrated displacement plus the scheme's relative one carries the two
+        integrations' difference, which swamps the true ratio above about 20 Hz at 400 samples/s).
     fs : float
         Sampling rate [1/s].
     segment_s : float, default 4
@@ -48,9 +51,9 @@ def estimated_transmissibility(base_displacement, displacement, fs: float, segme
     """
     from ..iso2631 import transmissibility
 
-    u = np.asarray(base_displacement, dtype=float)
+    u = np.asarray(base, dtype=float)
     nperseg = int(min(u.size, max(16, round(segment_s * fs))))
-    t = transmissibility(displacement, u, fs, resolution_hz=fs / nperseg)
+    t = transmissibility(platform, u, fs, resolution_hz=fs / nperseg)
     return t.frequency_hz, t.magnitude, t.coherence
 
 
@@ -59,17 +62,21 @@ def case_transmissibility(result, case, frequency=None):
 
     A passive case of a platform that gives it analytically (``passive_transmissibility``: the
     two-unit platform, Eq. 1-2) is that on `frequency` (default 0.2-50 Hz); any other case is the
-    H1 estimate from its stored history, blank below the removed band and where the coherence is
-    below :data:`MIN_COHERENCE`.
+    H1 estimate of its stored acceleration over the floor's acceleration it was driven with,
+    blank below the removed band and where the coherence is below :data:`MIN_COHERENCE`.
     """
     study = result.study
     if case.model == "passive" and hasattr(study.platform, "passive_transmissibility"):
         f = np.geomspace(0.2, 50.0, 600) if frequency is None else np.asarray(frequency, dtype=float)
         return f, study.platform.passive_transmissibility(study, case, f), "analytic"
     h = case.history
-    f, mag, coh = estimated_transmissibility(h.base_displacement, h.displacement, result.record.fs)
-    # Shown only where the floor has content (above the removed band) and the estimate is sound.
-    mag = np.where((f > result.record.highpass_hz) & (coh >= MIN_COHERENCE), mag, np.nan)
+    fs = result.record.fs
+    axis = study.directions[case.direction].record_axis
+    floor = result.record.axis(axis).window(float(h.time[0]), h.time.size / fs).acceleration[:h.time.size]
+    f, mag, coh = estimated_transmissibility(floor, h.acceleration, fs)
+    # Shown only where the floor has content (above the removed band), the bin lies outside the
+    # Hann window's main lobe (two bins) about the segments' removed mean, and the estimate is sound.
+    mag = np.where((f > result.record.highpass_hz) & (f >= 2.0 * f[1]) & (coh >= MIN_COHERENCE), mag, np.nan)
     return f, mag, "Welch H1 estimate"
 
 
