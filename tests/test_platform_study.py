@@ -100,6 +100,26 @@ def test_the_figures_of_a_study_without_band_removal_say_so(tmp_path):
     assert "no band removal" in ax.get_title() and "0-0 Hz" not in ax.get_title()
     assert "band removed before integration" not in [t.get_text() for t in ax.get_legend().get_texts()]
     assert "no band removal" in plot_excitation(result.record, ("z",))._suptitle.get_text()
+    # The passive optimum never reached its end stops: its curve is its transfer function, here
+    # written out from the seat's M, K, C with the optimum's k and c; an end stop's contact ends it.
+    import dataclasses
+    from types import MappingProxyType
+
+    from platform_suspension.report.figures_suspension import case_transmissibility
+
+    case = next(c for c in result.cases if c.suspension == "passive")
+    assert case.extra["elements"]["end_stops"]["contacts"] == 0
+    f, magnitude, how = case_transmissibility(result, case)
+    k, c = case.parameters["suspension_spring.k"], case.parameters["suspension_damper.c"]
+    M, K = np.diag([20.0, 60.0]), np.array([[k + 60000.0, -60000.0], [-60000.0, 60000.0]])
+    C = np.array([[c + 1500.0, -1500.0], [-1500.0, 1500.0]])
+    w = 2 * np.pi * f
+    expected = [abs(1.0 - wi * wi * np.linalg.solve(K + 1j * wi * C - wi * wi * M, -M @ np.ones(2))[1]) for wi in w]
+    assert how == "analytic"
+    np.testing.assert_allclose(magnitude, expected, rtol=1e-10)
+    touched = dict(case.extra, elements={**case.extra["elements"], "end_stops": {"contacts": 3}})
+    f, _, how = case_transmissibility(result, dataclasses.replace(case, extra=MappingProxyType(touched)))
+    assert how == "Welch H1 estimate"
 
 
 def test_a_missing_platform_file_is_told_before_the_compiled_models_load():

@@ -246,6 +246,22 @@ class FilePlatform:
         f = f[f > 1e-9]
         return float(f[0]) if f.size else None
 
+    def passive_transmissibility(self, study, case, frequency):
+        """|T| of the objective output at `frequency` [Hz] of a finished case's optimum
+        (its ``parameters``, the ``fixed`` values and end-stop ``contacts`` in its ``extra``), from
+        the design's transfer function (:meth:`~platform_suspension.simulation.structure.Structure.transmissibility`)
+        where its run followed one: every element linear, or end stops that never made contact;
+        else None."""
+        extra = case.extra or {}
+        structure = self.structure.with_values({**_model_first(dict(extra.get("fixed", {}))), **case.parameters})
+        contacts = {name: e.get("contacts") for name, e in extra.get("elements", {}).items()}
+        if not all(e.linear or (e.kind == "end-stop" and contacts.get(e.name) == 0) for e in structure.elements):
+            return None
+        import dataclasses
+
+        linear = dataclasses.replace(structure, elements=tuple(e for e in structure.elements if e.linear))
+        return np.abs(linear.transmissibility(frequency, self.output))
+
     def _check_window(self, study, record) -> None:
         for axis in self.structure.base:
             motion = record.axis(axis)

@@ -61,14 +61,17 @@ def case_transmissibility(result, case, frequency=None):
     """(frequency [Hz], |x/u| [-], how) of one optimised case of a finished study.
 
     A passive case of a platform that gives it analytically (``passive_transmissibility``: the
-    two-unit platform, Eq. 1-2) is that on `frequency` (default 0.2-50 Hz); any other case is the
+    two-unit platform, Eq. 1-2; a platform file's design whose run followed its transfer
+    function) is that on `frequency` (default 0.2-50 Hz); any other case is the
     H1 estimate of its stored acceleration over the floor's acceleration it was driven with,
     blank below the removed band and where the coherence is below :data:`MIN_COHERENCE`.
     """
     study = result.study
     if case.model == "passive" and hasattr(study.platform, "passive_transmissibility"):
         f = np.geomspace(0.2, 50.0, 600) if frequency is None else np.asarray(frequency, dtype=float)
-        return f, study.platform.passive_transmissibility(study, case, f), "analytic"
+        magnitude = study.platform.passive_transmissibility(study, case, f)
+        if magnitude is not None:
+            return f, magnitude, "analytic"
     h = case.history
     fs = result.record.fs
     axis = study.directions[case.direction].record_axis
