@@ -131,9 +131,10 @@ def test_the_transmissibility_is_the_transfer_function_of_the_file():
     seat = load_platform("seat")
     with pytest.raises(InputError, match="element end_stops is not linear"):
         seat.transmissibility(f, "seat")
-    import dataclasses
-
-    linear = dataclasses.replace(seat, elements=tuple(e for e in seat.elements if e.linear))
+    # The run of a seat whose end stops never touched followed its linear elements alone.
+    assert seat.linear_part() is None
+    linear = seat.linear_part(["end_stops"])
+    assert [e.name for e in linear.elements] == [e.name for e in seat.elements if e.kind != "end-stop"]
     for fi, t in zip(f, linear.transmissibility(f, "seat")):
         w = 2 * math.pi * fi
         r = np.linalg.solve(K + 1j * w * C - w * w * M, -M @ np.ones(2))

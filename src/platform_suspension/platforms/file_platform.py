@@ -254,13 +254,8 @@ class FilePlatform:
         else None."""
         extra = case.extra or {}
         structure = self.structure.with_values({**_model_first(dict(extra.get("fixed", {}))), **case.parameters})
-        contacts = {name: e.get("contacts") for name, e in extra.get("elements", {}).items()}
-        if not all(e.linear or (e.kind == "end-stop" and contacts.get(e.name) == 0) for e in structure.elements):
-            return None
-        import dataclasses
-
-        linear = dataclasses.replace(structure, elements=tuple(e for e in structure.elements if e.linear))
-        return np.abs(linear.transmissibility(frequency, self.output))
+        linear = structure.linear_part(name for name, e in extra.get("elements", {}).items() if e.get("contacts") == 0)
+        return None if linear is None else np.abs(linear.transmissibility(frequency, self.output))
 
     def _check_window(self, study, record) -> None:
         for axis in self.structure.base:

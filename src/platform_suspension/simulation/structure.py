@@ -446,6 +446,16 @@ class Structure:
         w2 = np.linalg.eigvals(np.linalg.solve(self.mass_matrix, K)).real
         return np.sqrt(np.clip(np.sort(w2), 0.0, None)) / (2.0 * math.pi)
 
+    def linear_part(self, untouched_end_stops=()) -> "Structure | None":
+        """The platform a run followed when its end stops named in `untouched_end_stops` never made
+        contact (no force inside their gap): itself if every element is linear, its linear
+        elements alone if the others are such end stops, else None (it has no transfer function)."""
+        untouched = set(untouched_end_stops)
+        nonlinear = [e for e in self.elements if not e.linear]
+        if any(e.kind != "end-stop" or e.name not in untouched for e in nonlinear):
+            return None
+        return dataclasses.replace(self, elements=tuple(e for e in self.elements if e.linear)) if nonlinear else self
+
     def transmissibility(self, frequency_hz, output: str) -> np.ndarray:
         """Transmissibility of an all-linear design: an output's absolute acceleration over the
         base acceleration along the output's axis, at `frequency_hz` [Hz] (complex [-]).

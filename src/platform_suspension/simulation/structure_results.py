@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import dataclasses
 from dataclasses import dataclass, field
 from types import MappingProxyType
 from typing import Mapping
@@ -192,12 +191,8 @@ class StructureRun:
         """The structure whose transfer function this run followed, or None: the structure itself
         when its elements are all linear; its linear elements alone when the others are end stops
         that never made contact (no force inside their gap); None for any other run."""
-        s = self.structure
-        untouched = {e.name for e in s.elements if e.kind == "end-stop" and e.name in self.scheme_elements
-                     and self.element_stats[self.scheme_elements.index(e.name), 3] == 0}
-        if not all(e.linear or e.name in untouched for e in s.elements):
-            return None
-        return s if not untouched else dataclasses.replace(s, elements=tuple(e for e in s.elements if e.linear))
+        return self.structure.linear_part(name for i, name in enumerate(self.scheme_elements)
+                                          if self.element_stats[i, 3] == 0)
 
     def resonance(self, output: str, band_hz: tuple[float, float] | None = None):
         """An output's resonance over the base axis it is weighted for: ``(Resonance, method)``.
