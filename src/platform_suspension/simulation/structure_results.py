@@ -200,11 +200,14 @@ class StructureRun:
         A design whose elements are all linear has a transfer function
         (:meth:`~.structure.Structure.transmissibility`): its peak, exact (``"transfer
         function"``); so has a run whose only other elements are end stops that never made
-        contact (:meth:`linear_structure`). Any other run:
-        the peak of its H1 estimate
+        contact (:meth:`linear_structure`). Any other run: the peak of its H1 estimate
         (:func:`~platform_suspension.iso2631.transmissibility`, at least eight averages over the
         run and at most 0.1 Hz resolution) over the bins the floor resolves
         (:func:`~platform_suspension.iso2631.resonance`, ``resolved_only``; ``"H1 estimate"``).
+
+        References
+        ----------
+        .. [1] ISO 10326-1:1992 (transmissibility, resonance).
 
         Parameters
         ----------
