@@ -186,3 +186,18 @@ def test_a_command_interval_beyond_the_damper_sets_range_is_warned_of_once(small
     assert ".py:" not in err and "Warning:" not in err
     doc = json.loads((tmp_path / "r.json").read_text())
     assert any(w.startswith("mr x: command interval [0, 9] V") for w in doc["warnings"])
+
+
+def test_a_missing_study_file_is_told_before_the_compiled_models_load():
+    """study run and reproduce --study name the missing file from a process that has imported
+    neither numba nor the study's platform classes."""
+    import subprocess
+    import sys
+
+    for argv in (["study", "run", "nosuch.toml"], ["reproduce", "--study", "nosuch.toml"]):
+        code = ("import sys\nfrom platform_suspension.cli import main\ntry:\n"
+                f"    main({argv!r})\nexcept SystemExit as e:\n"
+                "    print(e.code, 'numba' in sys.modules, 'platform_suspension.platforms.base' in sys.modules)")
+        out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+        assert out.stdout.split() == ["2", "False", "False"], argv
+        assert "nosuch.toml" in out.stderr and "Traceback" not in out.stderr

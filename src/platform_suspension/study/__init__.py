@@ -8,11 +8,28 @@ default record and of the MR dampers are in :mod:`.calibration_excitation` and
 :mod:`.calibration_dampers`.
 """
 
-from .comparison import ComparisonRow, PlatformComparison, compare_platforms
-from .definition import DATA_DIR, PAPER_STUDIES, ExcitationSource, StudyDefinition, load_study, paper_study_file
-from .driver import default_record, load_excitation, optimise_case, reproduce, run_study, with_highpass
-from .results import CaseResult, PaperView, StudyResult, TotalValue, excitation_summary
-from .template import STUDY_TEMPLATE, write_template
+# Each name loads its module on first use: reading a study file (``.definition``) loads the
+# platform classes and the compiled models only once it is parsed, so a missing file is told fast.
+_MODULES = {
+    "comparison": ("ComparisonRow", "PlatformComparison", "compare_platforms"),
+    "definition": ("DATA_DIR", "PAPER_STUDIES", "ExcitationSource", "StudyDefinition", "load_study",
+                   "paper_study_file"),
+    "driver": ("default_record", "load_excitation", "optimise_case", "reproduce", "run_study", "with_highpass"),
+    "results": ("CaseResult", "PaperView", "StudyResult", "TotalValue", "excitation_summary"),
+    "template": ("STUDY_TEMPLATE", "write_template"),
+}
+_NAMES = {name: module for module, names in _MODULES.items() for name in names}
+
+
+def __getattr__(name):
+    if name not in _NAMES:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    import importlib
+
+    value = getattr(importlib.import_module(f".{_NAMES[name]}", __name__), name)
+    globals()[name] = value  # loaded once: later uses find it here
+    return value
+
 
 __all__ = [
     "CaseResult", "ComparisonRow", "DATA_DIR", "ExcitationSource", "PAPER_STUDIES", "PaperView",

@@ -40,7 +40,6 @@ from typing import Mapping
 from ..errors import InputError, in_context
 from ..excitation import is_iso7096_class_name
 from ..optimization import DesignVariable, DifferentialEvolution, Termination, validate_weight
-from ..platforms import MODEL_VARIABLES, MR_MODELS, PLATFORMS, Direction, FilePlatform, SuspensionCase
 from ..platforms.files import packaged_platforms, platform_path
 
 #: Folder of the packaged study files (the paper's studies).
@@ -341,6 +340,9 @@ def load_study(path=None) -> StudyDefinition:
 
 def parse_study(doc: Mapping, path: Path) -> StudyDefinition:
     """A :class:`StudyDefinition` from a parsed TOML document read from `path`."""
+    # The platform classes import the compiled models (seconds): only when a file is parsed.
+    from ..platforms import PLATFORMS, FilePlatform
+
     where = f"study file {path.name}"
     _no_unknown(doc, _SECTIONS, where, "section", prefix="[", suffix="]")
 
@@ -527,6 +529,8 @@ def _excitation(table: Mapping, path: Path, where: str, number) -> ExcitationSou
 
 
 def _directions(table: Mapping, platform, where: str, number) -> dict[str, Direction]:
+    from ..platforms import Direction
+
     if not table:
         raise InputError(f"{where}: missing [directions.x] / [directions.y]; add at least one direction")
     out = {}
@@ -556,6 +560,7 @@ def _directions(table: Mapping, platform, where: str, number) -> dict[str, Direc
 
 def _cases(table: Mapping, directions: Mapping, where: str, base_dir: Path) -> tuple[SuspensionCase, ...]:
     from ..models import available_parameter_sets
+    from ..platforms import MODEL_VARIABLES, MR_MODELS, SuspensionCase
 
     if not table:
         raise InputError(f"{where}: no [suspensions.NAME.DIRECTION] table; add e.g. [suspensions.passive.x] "
