@@ -189,12 +189,13 @@ def test_a_command_interval_beyond_the_damper_sets_range_is_warned_of_once(small
 
 
 def test_a_missing_study_file_is_told_before_the_compiled_models_load():
-    """study run and reproduce --study name the missing file from a process that has imported
-    neither numba nor the study's platform classes."""
+    """study run, reproduce --study and pareto --study name the missing file from a process that
+    has imported neither numba nor the study's platform classes."""
     import subprocess
     import sys
 
-    for argv in (["study", "run", "nosuch.toml"], ["reproduce", "--study", "nosuch.toml"]):
+    for argv in (["study", "run", "nosuch.toml"], ["reproduce", "--study", "nosuch.toml"],
+                 ["pareto", "--suspension", "passive", "--study", "nosuch.toml"]):
         code = ("import sys\nfrom platform_suspension.cli import main\ntry:\n"
                 f"    main({argv!r})\nexcept SystemExit as e:\n"
                 "    print(e.code, 'numba' in sys.modules, 'platform_suspension.platforms.base' in sys.modules)")

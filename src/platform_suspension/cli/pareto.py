@@ -46,19 +46,8 @@ def pareto(suspension, direction, study_path, excitation, fs, units, columns, st
     say otherwise) after the high-pass (--highpass, default the study's); its hypervolume
     (pymoo's indicator) is given up to the reference point printed with it.
     """
-    from rich.markup import escape
-    from rich.table import Table
-
     from .._io import atomic_dir, check_output_dir, check_output_path, write_json_atomic
-    from ..report import with_provenance
-    from ..report.tables import stdout_console
-    from ..report.tradeoff import FrontBars
-    from ..excitation import removal_note
-    from ..platforms import FilePlatform
-    from ..study import load_excitation, load_study, with_highpass
-    from ..study.pareto import check_scheduler, front_cases, pareto_case
-    from ..study.scheduler import make_scheduler
-    from .outputs import prepare
+    from ..study import load_study
 
     if json_path is not None:
         check_output_path(json_path, ".json")
@@ -67,6 +56,20 @@ def pareto(suspension, direction, study_path, excitation, fs, units, columns, st
     check_highpass(highpass)
     bounds = parse_intervals(intervals)
     study = load_study(study_path)
+    # The rest loads the compiled models and the optimisers (seconds): after the study is read.
+    from rich.markup import escape
+    from rich.table import Table
+
+    from ..excitation import removal_note
+    from ..platforms import FilePlatform
+    from ..report import with_provenance
+    from ..report.tables import stdout_console
+    from ..report.tradeoff import FrontBars
+    from ..study import load_excitation, with_highpass
+    from ..study.pareto import check_scheduler, front_cases, pareto_case
+    from ..study.scheduler import make_scheduler
+    from .outputs import prepare
+
     if suspension == "all":
         names = tuple(dict.fromkeys(c.suspension for c in study.cases if direction in (None, c.direction)))
         if not names:
