@@ -188,17 +188,25 @@ def test_a_command_interval_beyond_the_damper_sets_range_is_warned_of_once(small
     assert any(w.startswith("mr x: command interval [0, 9] V") for w in doc["warnings"])
 
 
-def test_a_missing_study_file_is_told_before_the_compiled_models_load():
-    """study run, reproduce --study and pareto --study name the missing file from a process that
-    has imported neither numba nor the study's platform classes."""
+def test_a_missing_input_is_told_before_the_compiled_models_load():
+    """A missing study, record or platform file (and an unknown ISO 7096 class) is named by a
+    process that has imported neither numba nor the study's platform classes."""
     import subprocess
     import sys
 
-    for argv in (["study", "run", "nosuch.toml"], ["reproduce", "--study", "nosuch.toml"],
-                 ["pareto", "--suspension", "passive", "--study", "nosuch.toml"]):
+    for argv, fragment in (
+            (["study", "run", "nosuch.toml"], "nosuch.toml"),
+            (["reproduce", "--study", "nosuch.toml"], "nosuch.toml"),
+            (["pareto", "--suspension", "passive", "--study", "nosuch.toml"], "nosuch.toml"),
+            (["damper", "sizing", "--study", "nosuch.toml"], "nosuch.toml"),
+            (["operator", "nosuch.csv"], "nosuch.csv"),
+            (["simulate", "--suspension", "passive", "--param", "k=4000", "--param", "c=100", "--excitation",
+              "nosuch.csv"], "nosuch.csv"),
+            (["simulate", "--platform", "seat", "--excitation", "nosuch.csv"], "nosuch.csv"),
+            (["seat-test", "--classes", "EM10"], "EM10")):
         code = ("import sys\nfrom platform_suspension.cli import main\ntry:\n"
                 f"    main({argv!r})\nexcept SystemExit as e:\n"
                 "    print(e.code, 'numba' in sys.modules, 'platform_suspension.platforms.base' in sys.modules)")
         out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
         assert out.stdout.split() == ["2", "False", "False"], argv
-        assert "nosuch.toml" in out.stderr and "Traceback" not in out.stderr
+        assert fragment in out.stderr and "Traceback" not in out.stderr and len(out.stderr.splitlines()) == 1

@@ -312,12 +312,7 @@ def sizing(study_file, direction, json_path, out_dir, seed, generations, scales,
     point is a seeded optimisation of k and the command (the study's intervals, Eq. 27).
     """
     from .._io import make_shared_dir, write_json_atomic
-    from ..report import with_provenance
-    from ..report.figures import save_figure
-    from ..report.progress import StepBar
-    from ..report.sizing import plot_sizing
-    from ..study import default_record, load_study
-    from ..study.sizing import damper_sizing
+    from ..study import load_study
 
     if json_path is not None:
         _check_parent(json_path, "--json")
@@ -327,6 +322,14 @@ def sizing(study_file, direction, json_path, out_dir, seed, generations, scales,
     off_state_factors = _floats(off_state, "--off-state")
     delays = _floats(delays_ms, "--delays-ms")
     study = load_study(study_file)  # default: the packaged two-unit paper study
+    # The rest loads the compiled models and the optimisers (seconds): after the study is read.
+    from ..report import with_provenance
+    from ..report.figures import save_figure
+    from ..report.progress import StepBar
+    from ..report.sizing import plot_sizing
+    from ..study import default_record
+    from ..study.sizing import damper_sizing
+
     directions = [direction] if direction is not None else (
         ["x"] if study_file is None else _sized_directions(study))
     stem = "damper_sizing" if study_file is None else f"{study.name}_damper_sizing"

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import click
 
-from .options import check_window_options, load_record_from_options, record_options, window_options
+from .options import check_record_path, check_window_options, load_record_from_options, record_options, window_options
 
 
 @click.command(name="operator")
@@ -42,12 +42,7 @@ def operator(record, fs, units, columns, start, duration, platform_study, platfo
     """
     from .._io import check_output_path, check_shared_dir, make_shared_dir, write_json_atomic
     from ..iso2631 import working_day_exposure
-    from ..report import with_provenance
-    from ..report.figures import save_figure
-    from ..report.operator import operator_table, plot_operator
-    from ..report.tables import stdout_console
     from ..study import load_study
-    from ..study.operator import operator_exposure
 
     check_window_options(0.0 if start is None else start, duration)
     working_day_exposure({"x": 0.0}, exposure_hours)
@@ -55,8 +50,16 @@ def operator(record, fs, units, columns, start, duration, platform_study, platfo
         check_output_path(json_path)
     if out_dir is not None:
         check_shared_dir(out_dir)
+    check_record_path(record)
     pstudy = load_study(platform_study)
     sstudy = load_study(seat_study)
+    # The rest loads the compiled models (seconds): after the inputs are checked.
+    from ..report import with_provenance
+    from ..report.figures import save_figure
+    from ..report.operator import operator_table, plot_operator
+    from ..report.tables import stdout_console
+    from ..study.operator import operator_exposure
+
     rec, label = load_record_from_options(record, fs, units, columns)
     result = operator_exposure(rec, pstudy, platform_suspension, sstudy, seat_suspension, exposure_h=exposure_hours,
                                start_s=start, duration_s=duration, seed=seed)

@@ -185,11 +185,23 @@ def load_record_from_options(path: Path | None, fs: float | None = None, units: 
             )
         rec = excitation.excavator_cabin()
         return rec, getattr(rec, "name", "embedded excavator-cabin record")
+    check_record_path(path)
+    if not path.exists():  # an ISO 7096 class's name
+        rec = excitation.load(path, fs=fs, units=units, columns=columns)
+        return rec, rec.name
+    return excitation.load(path, fs=fs, units=units, columns=columns), str(path)
+
+
+def check_record_path(path: Path | None) -> None:
+    """A RECORD argument that is neither a file nor an ISO 7096 class's name: its one-line error,
+    which a command gives before it loads the models (seconds)."""
+    from ..excitation import is_iso7096_class_name
+
+    if path is None:
+        return
     if not path.exists():
-        if excitation.is_iso7096_class_name(str(path)) and len(path.parts) == 1:
-            rec = excitation.load(path, fs=fs, units=units, columns=columns)
-            return rec, rec.name
+        if is_iso7096_class_name(str(path)) and len(path.parts) == 1:
+            return
         raise InputError(f"record file {str(path)!r} does not exist; check the path")
     if not path.is_file():
         raise InputError(f"record {str(path)!r} is not a file; give the path of a record file")
-    return excitation.load(path, fs=fs, units=units, columns=columns), str(path)

@@ -35,12 +35,7 @@ def seat_test(platform, params, output, classes, duration, seed, json_path) -> N
     from rich.table import Table
 
     from ..excitation.iso7096 import NAMED_RECORD_FS, iso7096_classes, iso7096_record
-    from ..iso2631 import seat_value, weighted_rms
-    from ..platforms.files import load_platform
-    from ..report import with_provenance
-    from ..report.tables import stdout_console
-    from ..simulation.structure_run import simulate_structure
-    from .simulate_platform import parse_element_values, resonance_entry, resonance_text
+    from ..platforms.files import platform_path
 
     if json_path is not None:
         from .._io import check_output_path
@@ -54,6 +49,15 @@ def seat_test(platform, params, output, classes, duration, seed, json_path) -> N
                          f"{', '.join(known)} or all")
     if not duration > 12.0:
         raise InputError(f"--duration must be more than 12 s (4 s are left out at each end), got {duration:g}")
+    platform_path(platform)
+    # The rest loads the compiled models (seconds): after the inputs are checked.
+    from ..iso2631 import seat_value, weighted_rms
+    from ..platforms.files import load_platform
+    from ..report import with_provenance
+    from ..report.tables import stdout_console
+    from ..simulation.structure_run import simulate_structure
+    from .simulate_platform import parse_element_values, resonance_entry, resonance_text
+
     structure = load_platform(platform)
     values = parse_element_values(params)
     if values:

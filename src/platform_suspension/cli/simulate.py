@@ -9,7 +9,7 @@ from pathlib import Path
 import click
 
 from ..errors import InputError, SimulationError
-from .options import check_highpass, highpass_option, record_options, resolve_window, window_options
+from .options import check_highpass, check_record_path, highpass_option, record_options, resolve_window, window_options
 
 #: Platform masses of the study per direction [kg] (SPEC 2).
 DEFAULT_MASS = {"x": 220.0, "y": 170.0}
@@ -120,6 +120,7 @@ def simulate(kind, platform, direction, params, mass, parameter_set, excitation,
     floor's, and their ratio, the SEAT value), every element's deflection, force and end-stop
     contacts.
     """
+    check_record_path(excitation)  # a missing record is told before the models load
     if platform is not None:
         from .simulate_platform import simulate_platform
 
