@@ -203,7 +203,9 @@ def test_a_missing_input_is_told_before_the_compiled_models_load():
             (["simulate", "--suspension", "passive", "--param", "k=4000", "--param", "c=100", "--excitation",
               "nosuch.csv"], "nosuch.csv"),
             (["simulate", "--platform", "seat", "--excitation", "nosuch.csv"], "nosuch.csv"),
-            (["seat-test", "--classes", "EM10"], "EM10")):
+            (["seat-test", "--classes", "EM10"], "EM10"),
+            (["damper", "predict", "spencer_1997_sd1000", "nosuch.csv", "--out", "p.csv"], "nosuch.csv"),
+            (["damper", "identify", "nosuch.csv", "--model", "bouc-wen", "--out", "s.toml"], "nosuch.csv")):
         code = ("import sys\nfrom platform_suspension.cli import main\ntry:\n"
                 f"    main({argv!r})\nexcept SystemExit as e:\n"
                 "    print(e.code, 'numba' in sys.modules, 'platform_suspension.platforms.base' in sys.modules)")

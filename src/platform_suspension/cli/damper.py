@@ -96,9 +96,7 @@ def predict(parameter_set: str, record: Path, out: Path, json_path: Path | None,
     import time
 
     from .._io import make_shared_dir, write_json_atomic, write_text_atomic
-    from ..identification import load_damper_test, predict_test_force
-    from ..models import load_parameter_set
-    from ..report import with_provenance
+    from ..identification import load_damper_test
 
     check_window_options(start, duration)
     _check_parent(out, "--out")
@@ -106,8 +104,13 @@ def predict(parameter_set: str, record: Path, out: Path, json_path: Path | None,
         _check_parent(json_path, "--json")
     if figures is not None:
         _check_folder(figures, "--figures")
-    pset = load_parameter_set(parameter_set)
     test = load_damper_test(record)
+    # The rest loads the compiled models (seconds): after the record is read.
+    from ..identification import predict_test_force
+    from ..models import load_parameter_set
+    from ..report import with_provenance
+
+    pset = load_parameter_set(parameter_set)
     t0 = time.perf_counter()
     pred = predict_test_force(pset, test, start_s=start, duration_s=duration, force_scale=force_scale,
                               substeps=substeps)
@@ -208,10 +211,6 @@ def identify(records, model, out, start_from, validate, train_fraction, seed, no
     """
     from .._io import make_shared_dir, write_json_atomic, write_text_atomic
     from ..identification import load_damper_test
-    from ..report.identification import plot_force_fit
-    from ..identification.fit import identified_set_text, identify_damper
-    from ..models import load_parameter_set
-    from ..report.figures import save_figure
 
     if out.suffix.lower() != ".toml":
         raise InputError(f"--out must end in .toml, got {str(out)!r}; choose a .toml name")
@@ -222,6 +221,12 @@ def identify(records, model, out, start_from, validate, train_fraction, seed, no
     _check_folder(fig_dir, "--figures")
     tests = [load_damper_test(r) for r in records]
     valid = [load_damper_test(r) for r in validate]
+    # The rest loads the compiled models (seconds): after the records are read.
+    from ..identification.fit import identified_set_text, identify_damper
+    from ..models import load_parameter_set
+    from ..report.figures import save_figure
+    from ..report.identification import plot_force_fit
+
     set_name = name or out.stem
     result = identify_damper(tests, model=model, start_from=start_from, validation=valid,
                              train_fraction=train_fraction, seed=seed, fit_delay=not no_delay, maxiter=maxiter,
