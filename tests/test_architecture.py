@@ -56,8 +56,9 @@ def test_imports_go_down_the_layers_only():
     assert not wrong, wrong
 
 
-#: The package's shared infrastructure modules (atomic writes, validation of numbers and arrays).
-SHARED = {"_io", "_validate", "_compiled"}
+#: The package's shared infrastructure modules (atomic writes, validation of numbers and arrays, the
+#: compiled functions' cache, names that load their module on first use).
+SHARED = {"_io", "_validate", "_compiled", "_lazy"}
 
 
 def test_no_module_imports_another_modules_private_names():

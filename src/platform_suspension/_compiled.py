@@ -24,9 +24,10 @@ from pathlib import Path
 
 import numba
 
-#: Decorators that make a compiled function (numba's, and this module's :func:`jit`).
-COMPILING_DECORATORS = ("jit", "njit", "overload", "overload_method", "register_jitable", "intrinsic", "cfunc",
-                        "vectorize", "guvectorize")
+#: Decorators that make a compiled function (numba's, and this module's :func:`jit`; the package
+#: writes no intrinsics).
+COMPILING_DECORATORS = ("jit", "njit", "overload", "overload_method", "register_jitable", "cfunc", "vectorize",
+                        "guvectorize")
 
 #: numba options of every compiled function of the package: IEEE arithmetic (no fastmath),
 #: division by zero gives inf or nan (caught as a divergence), not a check at every division.

@@ -10,6 +10,8 @@ errors beside those without the spans where the record is clipped (:func:`satura
 platform; the figures are in :mod:`platform_suspension.report.identification`.
 """
 
+from .._lazy import lazy_names
+
 # Each name loads its module on first use: reading a test file (``.test_data``) does not load the
 # compiled models the fit and the prediction run on, so a missing file is told fast.
 _MODULES = {
@@ -18,18 +20,7 @@ _MODULES = {
     "saturation": ("SaturatedSpan", "flat_runs_at_extremes", "outside_spans", "saturated_spans"),
     "test_data": ("DamperTest", "derive_velocity", "load_damper_test"),
 }
-_NAMES = {name: module for module, names in _MODULES.items() for name in names}
-
-
-def __getattr__(name):
-    if name not in _NAMES:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    import importlib
-
-    value = getattr(importlib.import_module(f".{_NAMES[name]}", __name__), name)
-    globals()[name] = value  # loaded once: later uses find it here
-    return value
-
+__getattr__ = lazy_names(__name__, globals(), _MODULES)
 
 __all__ = ["DamperTest", "ForceError", "ForcePrediction", "IdentificationResult", "RecordError", "SaturatedSpan",
            "derive_velocity", "flat_runs_at_extremes", "force_error", "identified_set_text", "identify_damper",

@@ -9,33 +9,28 @@ Any other ``platform`` is a platform file (:mod:`.files`: a path or a packaged n
 :class:`~.file_platform.FilePlatform`: a new platform is a data file.
 """
 
+from .._lazy import lazy_names
+
 # Each name loads its module on first use, so that reading a platform file (``.files``) imports
 # neither the study's platform classes nor the compiled models they use.
-_NAMES = {
-    **dict.fromkeys(("MODEL_VARIABLES", "MR_MODELS", "OBJECTIVES", "VARIABLE_UNITS", "CaseOutcome", "Direction",
-                     "History", "OptimisationUnit", "OptimumRun", "SuspensionCase"), "base"),
-    "FilePlatform": "file_platform",
-    "PLATE_OBJECTIVE_NOTE": "plate", "PlateEvaluation": "plate", "PlatePlatform": "plate", "direction_view": "plate",
-    "TwoUnitEvaluation": "two_unit", "TwoUnitPlatform": "two_unit",
-}
+_load = lazy_names(__name__, globals(), {
+    "base": ("MODEL_VARIABLES", "MR_MODELS", "OBJECTIVES", "VARIABLE_UNITS", "CaseOutcome", "Direction", "History",
+             "OptimisationUnit", "OptimumRun", "SuspensionCase"),
+    "file_platform": ("FilePlatform",),
+    "plate": ("PlateEvaluation", "PlatePlatform", "direction_view"),
+    "two_unit": ("TwoUnitEvaluation", "TwoUnitPlatform"),
+}, aliases={"PLATE_OBJECTIVE_NOTE": ("plate", "OBJECTIVE_NOTE")})
 
 
 def __getattr__(name):
-    if name == "PLATFORMS":
-        from .plate import PlatePlatform
-        from .two_unit import TwoUnitPlatform
+    if name != "PLATFORMS":
+        return _load(name)
+    from .plate import PlatePlatform
+    from .two_unit import TwoUnitPlatform
 
-        # Platform name (the study file's ``[study] platform``) -> platform class.
-        value = {platform.name: platform for platform in (TwoUnitPlatform, PlatePlatform)}
-    elif name in _NAMES:
-        import importlib
-
-        module = importlib.import_module(f".{_NAMES[name]}", __name__)
-        value = getattr(module, "OBJECTIVE_NOTE" if name == "PLATE_OBJECTIVE_NOTE" else name)
-    else:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    globals()[name] = value  # loaded once: later uses find it here
-    return value
+    # Platform name (the study file's ``[study] platform``) -> platform class, made once.
+    globals()[name] = {platform.name: platform for platform in (TwoUnitPlatform, PlatePlatform)}
+    return globals()[name]
 
 
 __all__ = [

@@ -14,15 +14,10 @@ The engine loads on first use of its names, so that importing the package compil
 
 from .results import BatchMetrics, SimulationMetrics, SimulationResult, StrokeResponse
 
-_ENGINE_NAMES = ("INTEGRATION_RATE", "default_substeps", "simulate", "simulate_batch", "stroke_response")
+from .._lazy import lazy_names
 
-
-def __getattr__(name):
-    if name in _ENGINE_NAMES:
-        from . import engine
-
-        return getattr(engine, name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+__getattr__ = lazy_names(__name__, globals(), {
+    "engine": ("INTEGRATION_RATE", "default_substeps", "simulate", "simulate_batch", "stroke_response")})
 
 
 __all__ = [

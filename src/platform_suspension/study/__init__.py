@@ -8,6 +8,8 @@ default record and of the MR dampers are in :mod:`.calibration_excitation` and
 :mod:`.calibration_dampers`.
 """
 
+from .._lazy import lazy_names
+
 # Each name loads its module on first use: reading a study file (``.definition``) loads the
 # platform classes and the compiled models only once it is parsed, so a missing file is told fast.
 _MODULES = {
@@ -18,18 +20,7 @@ _MODULES = {
     "results": ("CaseResult", "PaperView", "StudyResult", "TotalValue", "excitation_summary"),
     "template": ("STUDY_TEMPLATE", "write_template"),
 }
-_NAMES = {name: module for module, names in _MODULES.items() for name in names}
-
-
-def __getattr__(name):
-    if name not in _NAMES:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    import importlib
-
-    value = getattr(importlib.import_module(f".{_NAMES[name]}", __name__), name)
-    globals()[name] = value  # loaded once: later uses find it here
-    return value
-
+__getattr__ = lazy_names(__name__, globals(), _MODULES)
 
 __all__ = [
     "CaseResult", "ComparisonRow", "DATA_DIR", "ExcitationSource", "PAPER_STUDIES", "PaperView",
