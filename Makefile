@@ -9,13 +9,15 @@ export NUMBA_CACHE_DIR := $(CURDIR)/.numba_cache
 
 .PHONY: demo test test-fast bench install kernels clean
 
-# pip writes the bytecode on one core; compileall writes it on every core (and, like pip, skips a
-# file that does not compile).
+# Python writes each module's bytecode when it is first imported, so only what runs is compiled
+# (a fifth of the environment's modules), once; a shell that asks for no bytecode files would
+# have every process compile every module it imports again.
+unexport PYTHONDONTWRITEBYTECODE
+
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install -q --upgrade pip
 	$(BIN)/python -m pip install -q --no-compile -e '.[test]'
-	$(BIN)/python -m compileall -q -j 0 $(VENV)/lib > /dev/null || true
 	touch $(STAMP)
 
 install: $(STAMP)

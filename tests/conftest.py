@@ -76,6 +76,24 @@ def default_record():
 
 
 @pytest.fixture(scope="session")
+def reproduction(tmp_path_factory):
+    """The default reproduction (six optimisations on the embedded record), run once: its JSON and
+    its printed output. Tests that use it share the xdist group "reproduction"."""
+    import contextlib
+    import io
+    import json
+
+    from platform_suspension.cli import main
+
+    path = tmp_path_factory.mktemp("reproduction") / "table1.json"
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out), pytest.raises(SystemExit) as exit_info:
+        main(["reproduce", "--json", str(path), "--quiet"])
+    assert exit_info.value.code == 0
+    return json.loads(path.read_text()), out.getvalue()
+
+
+@pytest.fixture(scope="session")
 def two_unit_study():
     """The packaged two-unit paper study."""
     from platform_suspension.study import load_study

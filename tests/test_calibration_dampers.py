@@ -48,15 +48,20 @@ def test_stored_search_is_consistent_with_its_rule(direction):
     assert again < target
 
 
+@pytest.mark.xdist_group("reproduction")
 @pytest.mark.parametrize("direction", ["x", "y"])
-def test_stored_force_scale_gives_the_stored_improvement(direction):
+def test_stored_force_scale_gives_the_stored_improvement(direction, reproduction):
+    """The reproduction (the calibrated set: the parent's shape at the stored force-size factor)
+    improves on passive by the stored figure, within the calibration's tolerance of the paper's."""
     study = load_study()
     s = load_parameter_set(CALIBRATED_SETS[direction])
     cal = s.calibration
-    value, mr, passive = mr_improvement(study, default_record(), direction, s.force_scale,
-                                        seed=cal["optimiser_seed"])
+    cases = {(c["suspension"], c["direction"]): c for c in reproduction[0]["cases"]}
+    mr, passive = cases["mr", direction], cases["passive", direction]
+    assert mr["parameter_set"] == CALIBRATED_SETS[direction] and mr["optimiser_seed"] == cal["optimiser_seed"]
+    value = mr["improvement_percent"]
     assert value == pytest.approx(cal["achieved_improvement_percent"], abs=1e-6), STALE
     assert value == pytest.approx(study.paper["mr"][direction]["improvement_percent"], abs=cal["tolerance_points"])
-    assert mr.parameters["k"] == pytest.approx(cal["mr_optimum_k"], rel=1e-6), STALE
-    assert passive.objectives["f_acc"] == pytest.approx(cal["passive_weighted_rms_acceleration_m_s2"],
-                                                              rel=1e-6), STALE
+    assert mr["parameters"]["k"] == pytest.approx(cal["mr_optimum_k"], rel=1e-6), STALE
+    assert passive["weighted_rms_acceleration_m_s2"] == pytest.approx(cal["passive_weighted_rms_acceleration_m_s2"],
+                                                                      rel=1e-6), STALE

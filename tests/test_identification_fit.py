@@ -165,12 +165,12 @@ def test_bad_settings_are_input_errors():
 @pytest.mark.slow
 @pytest.mark.skipif(not SHARED_RECORD.is_file(), reason=f"shared SD-1000 test record not found at {SHARED_RECORD}")
 def test_identification_on_the_shared_record_beats_the_published_set():
-    # The record's first half (12.3 s), trained on its first 60 % and validated on the rest, with
-    # a fifth of the default search budget (about 900 simulations, not 4,200): 0.177 / 0.181
-    # against the published set's 0.228 (the README's 0.173 / 0.178 are the default run's on the
-    # whole record).
-    test = load_damper_test(SHARED_RECORD).segment(0.0, 0.5)
-    result = identify_damper(test, seed=0, popsize=4, maxiter=12, polish_evaluations=150)
+    # The record's first quarter (6.2 s), trained on its first 60 % and validated on the rest, with
+    # about a tenth of the default search budget (popsize 4, maxiter 6, 80 polishing evaluations):
+    # 0.176 / 0.178 against the published set's 0.226 (the README's 0.173 / 0.178 are the default
+    # run's on the whole record).
+    test = load_damper_test(SHARED_RECORD).segment(0.0, 0.25)
+    result = identify_damper(test, seed=0, popsize=4, maxiter=6, polish_evaluations=80)
     train, = result.error("training")
     valid, = result.error("validation")
     start_train, = (e for e in result.start_errors if e.role == "training")

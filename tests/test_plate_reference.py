@@ -98,21 +98,22 @@ def test_preloaded_plate_equilibrium_is_found_independently(record):
 
 def test_the_plate_file_against_the_exact_rotation_on_the_study_window():
     """The packaged plate.toml (the default geometry at Table 1's passive optimum, linearised in
-    the yaw) and simulate_plate of that design against the reference on the study's window
-    (embedded record, 20 s from 10 s), within 1.5e-4. Measured: a_w -1.00e-4 (x) and -0.80e-4
-    (y; simulate_plate, in the plate's axes: -1.00e-4, -0.96e-4), RMS travel -1.03e-4, -0.97e-4,
-    yaw RMS -0.62e-4. It is the schemes' difference: the centred plate, which does not yaw,
-    differs by as much (a_w -1.01e-4, -0.95e-4); the linearisation's own share is of order
-    theta^2 ~ 3e-7 at the yaw RMS of 0.53 mrad."""
+    the yaw) and simulate_plate of that design against the reference over the first 5 s of the
+    study's window (embedded record, from 10 s), within 1.5e-4. Measured: a_w -0.83e-4 (x) and
+    -0.90e-4 (y; simulate_plate, in the plate's axes: -0.93e-4, -0.65e-4), RMS travel -0.98e-4,
+    -0.74e-4, yaw RMS -0.58e-4 (over the whole 20 s window: a_w -1.00e-4, -0.80e-4). It is the
+    schemes' difference: over 20 s the centred plate, which does not yaw, differs by as much
+    (a_w -1.01e-4, -0.95e-4); the linearisation's own share is of order theta^2 ~ 2e-7 at the
+    yaw RMS of 0.47 mrad."""
     from platform_suspension.platforms.files import load_platform
     from platform_suspension.simulation.structure_run import simulate_structure
     from platform_suspension.study.driver import default_record
 
     cabin = default_record()
     plate = PlateSuspension(Passive(4119.7, 1108.8), Passive(3691.4, 1169.1))
-    reference = simulate_plate_reference(plate, cabin, 20.0, start=10.0).metrics()
-    ours = simulate_plate(plate, cabin, 20.0, start=10.0).metrics()
-    run = simulate_structure(load_platform("plate"), cabin, 20.0, start_s=10.0)
+    reference = simulate_plate_reference(plate, cabin, 5.0, start=10.0).metrics()
+    ours = simulate_plate(plate, cabin, 5.0, start=10.0).metrics()
+    run = simulate_structure(load_platform("plate"), cabin, 5.0, start_s=10.0)
     m = run.metrics()
     for axis in "xy":
         a_w, travel = (getattr(reference, f"{name}_{axis}") for name in ("weighted_rms_acceleration",

@@ -23,22 +23,13 @@ def run(argv, capsys):
     return exit_info.value.code, out, err
 
 
-# One worker computes the module's fixture once.
-pytestmark = pytest.mark.xdist_group("study-reproduce")
+# One worker computes the reproduction once (the conftest's `reproduction`).
+pytestmark = pytest.mark.xdist_group("reproduction")
 
 
-@pytest.fixture(scope="module")
-def full(tmp_path_factory):
-    """The default reproduction (six optimisations on the embedded record), run once."""
-    path = tmp_path_factory.mktemp("full") / "table1.json"
-    import contextlib
-    import io
-
-    out = io.StringIO()
-    with contextlib.redirect_stdout(out), pytest.raises(SystemExit) as exit_info:
-        main(["reproduce", "--json", str(path), "--quiet"])
-    assert exit_info.value.code == 0
-    return json.loads(path.read_text()), out.getvalue()
+@pytest.fixture
+def full(reproduction):
+    return reproduction
 
 
 def test_json_has_exactly_the_documented_shape(full):

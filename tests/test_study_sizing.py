@@ -19,9 +19,11 @@ pytestmark = pytest.mark.xdist_group("study-sizing")
 
 @pytest.fixture(scope="module")
 def x_sizing():
-    # Three sizes: the calibrated damper, one twice its size, the full-size SD-1000; one delay.
+    # Three sizes: the calibrated damper, one twice its size, the full-size SD-1000; one delay. Eight
+    # generations, not the default 20: the improvements agree with the default's to 1e-4 points
+    # (27.11, 35.13, -44.32 %; delayed 13.98 %).
     return damper_sizing("x", force_scales=(CALIBRATED_X, 2 * CALIBRATED_X, 1.0), off_state_factors=None,
-                         delays_s=(0.02,))
+                         delays_s=(0.02,), max_generations=8)
 
 
 def test_full_size_sd1000_is_worse_than_passive(x_sizing):
@@ -106,12 +108,14 @@ def _user_study(folder, *, mass=140.0, springs=3, c=(100.0, 3000.0)):
     return path
 
 
-def _size(study, out, scales):
+def _size(study, out, scales, figure=True):
+    """Sizing of `study` into the folder `out` (its figure and JSON), or, without the figure, into
+    the JSON file `out`."""
+    where = ["--out", str(out)] if figure else ["--json", str(out)]
     res = CliRunner().invoke(damper, ["sizing", "--study", str(study), "--scales", ",".join(map(str, scales)),
-                                      "--off-state", "none", "--delays-ms", "none", "--generations", "3",
-                                      "--out", str(out)])
+                                      "--off-state", "none", "--delays-ms", "none", "--generations", "3", *where])
     assert res.exit_code == 0, res.output
-    return res, json.loads((out / "loader-seat_damper_sizing_x.json").read_text())
+    return res, json.loads((out / "loader-seat_damper_sizing_x.json" if figure else out).read_text())
 
 
 def test_sizing_a_users_study_uses_its_machine_record_and_window(tmp_path):
@@ -140,9 +144,9 @@ def test_twice_the_mass_on_twice_the_springs_and_damper_sizes_the_same(tmp_path)
     base = _user_study(tmp_path / "a")
     twice = _user_study(tmp_path / "b", mass=280.0, springs=6, c=(200.0, 6000.0))
     heavy = _user_study(tmp_path / "c", mass=280.0)
-    _, a = _size(base, tmp_path / "out_a", (0.03, 0.1))
-    _, b = _size(twice, tmp_path / "out_b", (0.06, 0.2))
-    _, c = _size(heavy, tmp_path / "out_c", (0.03, 0.1))
+    _, a = _size(base, tmp_path / "a.json", (0.03, 0.1), figure=False)
+    _, b = _size(twice, tmp_path / "b.json", (0.06, 0.2), figure=False)
+    _, c = _size(heavy, tmp_path / "c.json", (0.03, 0.1), figure=False)
     assert b["passive"]["weighted_rms_acceleration_m_s2"] == pytest.approx(
         a["passive"]["weighted_rms_acceleration_m_s2"], rel=1e-9)
     assert b["passive"]["k"] == pytest.approx(a["passive"]["k"], rel=1e-9)

@@ -113,22 +113,31 @@ def passive_unit_spectral_metrics(k, c, mass, frequency, power, weighting="Wd"):
     ----------
     .. [1] The study, Eq. 1-2, 28-29; ISO 2631-1:1997, Annex A (Wd).
     """
-    k = np.atleast_1d(np.asarray(k, dtype=float))
-    c = np.atleast_1d(np.asarray(c, dtype=float))
     f = np.asarray(frequency, dtype=float)
     g = np.asarray(power, dtype=float)
+    return _spectral_metrics(k, c, mass, f, g, np.abs(weighting_response(weighting, f)) ** 2 * g)
+
+
+def _spectral_metrics(k, c, mass, f, g, weighted_power):
+    """:func:`passive_unit_spectral_metrics` with the weighted power ``|W|^2 G`` given."""
+    k = np.atleast_1d(np.asarray(k, dtype=float))
+    c = np.atleast_1d(np.asarray(c, dtype=float))
     if k.shape != c.shape:
         raise InputError(f"k and c must have the same shape, got {k.shape} and {c.shape}")
-    weighted_power = np.abs(weighting_response(weighting, f)) ** 2 * g
+    w = 2.0 * np.pi * f
+    inertia = mass * w * w
     f_acc = np.empty(k.shape)
     f_disp = np.empty(k.shape)
-    # Chunks bound the (designs x lines) complex tables to a few tens of MB.
+    # |T|^2 = (K^2 + (w c)^2) / D and |H_r|^2 = m^2 / D, D = (K - m w^2)^2 + (w c)^2, K = 4k: real
+    # arithmetic on (designs x lines) tables, in chunks of a few tens of MB.
     chunk = max(1, 2 ** 21 // max(f.size, 1))
     for i in range(0, k.size, chunk):
         sl = slice(i, i + chunk)
-        t, h = passive_unit_response(f[None, :], k[sl, None], c[sl, None], mass)
-        f_acc[sl] = np.sqrt(np.abs(t) ** 2 @ weighted_power)
-        f_disp[sl] = np.sqrt(np.abs(h) ** 2 @ g)
+        stiffness = 4.0 * k[sl, None]
+        damping_squared = (w[None, :] * c[sl, None]) ** 2
+        inverse_denominator = 1.0 / ((stiffness - inertia[None, :]) ** 2 + damping_squared)
+        f_acc[sl] = np.sqrt(((stiffness * stiffness + damping_squared) * inverse_denominator) @ weighted_power)
+        f_disp[sl] = mass * np.sqrt(inverse_denominator @ g)
     return f_acc, f_disp
 
 
@@ -161,6 +170,7 @@ class SpectralPassiveMetrics:
         self.mass = float(mass)
         self.weighting = weighting
         self.frequency, self.power = one_sided_power(acceleration, fs)
+        self._weighted_power = np.abs(weighting_response(weighting, self.frequency)) ** 2 * self.power
 
     def __call__(self, designs) -> dict[str, np.ndarray]:
         if not isinstance(designs, Mapping):
@@ -169,8 +179,8 @@ class SpectralPassiveMetrics:
         missing = {"k", "c"} - set(designs)
         if missing:
             raise InputError(f"the passive unit needs design variables k and c; missing {', '.join(sorted(missing))}")
-        f_acc, f_disp = passive_unit_spectral_metrics(designs["k"], designs["c"], self.mass, self.frequency,
-                                                      self.power, self.weighting)
+        f_acc, f_disp = _spectral_metrics(designs["k"], designs["c"], self.mass, self.frequency, self.power,
+                                          self._weighted_power)
         return {"f_acc": f_acc, "f_disp": f_disp}
 
 
