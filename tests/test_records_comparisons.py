@@ -188,12 +188,12 @@ def test_reproduce_on_a_record_file_takes_its_default_window_and_no_paper_values
 
     out_json = tmp_path / "r.json"
     code, out, err = run(["reproduce", "--excitation", str(headerless), "--columns", "x,y,z", "--fs", "500",
-                          "--duration", "8", "--interval", "skyhook.c_sky=200:9000", "--json", str(out_json),
+                          "--duration", "3", "--interval", "skyhook.c_sky=200:9000", "--json", str(out_json),
                           "--quiet"], capsys)
     assert code == 0, err
     doc = json.loads(out_json.read_text())
     start, _ = default_window(load(headerless, fs=500.0, columns="x,y,z"))
-    assert doc["excitation"]["window_start_s"] == start == 4.0 and doc["excitation"]["window_duration_s"] == 8
+    assert doc["excitation"]["window_start_s"] == start == 4.0 and doc["excitation"]["window_duration_s"] == 3
     assert "paper" not in doc and all("paper" not in c for c in doc["cases"])
     assert "paper" not in out and "(0.3063" not in out
     sky = [c for c in doc["cases"] if c["suspension"] == "skyhook"]

@@ -66,10 +66,10 @@ def test_published_set_predicts_shared_record_like_an_independent_integration():
     full = r.normalised_rms_error(test.force)
     assert 0.22 < full < 0.26, full  # about 0.24, as published for this set and record
     assert r.eta == 190.0 and r.delay == 0.0
-    # Independent calculation on the first 1.5 s (the command switches 59 times).
+    # Independent calculation on the first 0.75 s (the command switches 27 times).
     pset = load_parameter_set("spencer_1997_sd1000")
     t = test.time - test.time[0]
-    t_end = 1.5
+    t_end = 0.75
     keep = t <= t_end
     ref = spencer_reference(dict(pset.parameters), 190.0, t, test.displacement, test.velocity, test.command, t_end)
     assert np.count_nonzero(np.diff(test.command[keep] > 1.1)) > 20

@@ -29,10 +29,15 @@ def colour_of(suspension: str, order: int = 0) -> str:
 
 
 def save_figure(fig: Figure, path, dpi: int = 130) -> Path:
-    """Write `fig` to `path` as PNG, atomically; return the path."""
+    """Write `fig` to `path` as PNG, atomically; return the path.
+
+    A figure with a layout engine (constrained layout) already fits its contents in its size and
+    is drawn once; any other is cropped to its contents (``bbox_inches="tight"``, a second draw).
+    """
     target = Path(os.fspath(path))
+    crop = None if fig.get_layout_engine() is not None else "tight"
     with atomic_path(target) as tmp:
-        fig.savefig(tmp, format="png", dpi=dpi, bbox_inches="tight")
+        fig.savefig(tmp, format="png", dpi=dpi, bbox_inches=crop)
     return target
 
 
