@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from platform_suspension.excitation import ExcavatorCabinParameters, excavator_cabin, load_cabin_parameters
-from platform_suspension.platforms.spectral import displacement_ratio_bound, passive_unit_spectral_metrics
+from platform_suspension.study.spectral import displacement_ratio_bound, passive_unit_spectral_metrics
 from platform_suspension.simulation import simulate_batch
 from platform_suspension.study import load_study
 from platform_suspension.study.calibration_excitation import (

@@ -8,7 +8,7 @@ from platform_suspension.errors import InputError
 from platform_suspension.optimization import (
     AlgorithmOutcome, DesignVariable, DifferentialEvolution, OptimizationResult, Problem, Termination, WeightedSum,
     minimize)
-from platform_suspension.platforms.spectral import passive_unit_spectral_metrics
+from platform_suspension.study.spectral import passive_unit_spectral_metrics
 
 DF = 0.05
 F = np.arange(4, 1000) * DF  # 0.2-50 Hz

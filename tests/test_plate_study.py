@@ -9,7 +9,7 @@ import pytest
 from platform_suspension.errors import InputError
 from platform_suspension.excitation import excavator_cabin, from_arrays
 from platform_suspension.optimization import OptimizationResult
-from platform_suspension.platforms import direction_view
+from platform_suspension.study.platforms import direction_view
 from platform_suspension.simulation.plate import simulate_plate
 from platform_suspension.study import CaseResult, StudyResult, TotalValue, compare_platforms, load_study, run_study
 

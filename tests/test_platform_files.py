@@ -118,9 +118,9 @@ def test_seat_steady_state_matches_its_transfer_function():
 
 
 def test_the_transmissibility_is_the_transfer_function_of_the_file():
-    """The unit's against the study's Eq. 1-2 (platforms.spectral), the seat's against its M, K, C
+    """The unit's against the study's Eq. 1-2 (study.spectral), the seat's against its M, K, C
     written out here; a platform with a non-linear element has none."""
-    from platform_suspension.platforms.spectral import passive_unit_response
+    from platform_suspension.study.spectral import passive_unit_response
 
     f = np.geomspace(0.3, 40.0, 50)
     expected, _ = passive_unit_response(f, K_UNIT, C_UNIT, MASS_UNIT)

@@ -130,7 +130,7 @@ def test_a_missing_platform_file_is_told_before_the_compiled_models_load():
 
     code = ("import sys\nfrom platform_suspension.cli import main\ntry:\n"
             "    main(['simulate', '--platform', 'nosuch.toml'])\nexcept SystemExit as e:\n"
-            "    print(e.code, 'numba' in sys.modules, 'platform_suspension.platforms.base' in sys.modules)")
+            "    print(e.code, 'numba' in sys.modules, 'platform_suspension.study.platforms.base' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.split() == ["2", "False", "False"]
     assert "nosuch.toml" in out.stderr and "Traceback" not in out.stderr

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from platform_suspension.errors import InputError
-from platform_suspension.platforms import PLATFORMS, PlatePlatform, TwoUnitPlatform
+from platform_suspension.study.platforms import PLATFORMS, PlatePlatform, TwoUnitPlatform
 
 
 def test_platforms_are_a_plain_mapping_of_classes():

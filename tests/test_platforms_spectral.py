@@ -5,7 +5,7 @@ import pytest
 from scipy.integrate import quad
 
 from platform_suspension.iso2631 import weighting_response
-from platform_suspension.platforms.spectral import (
+from platform_suspension.study.spectral import (
     SpectralPassiveMetrics, one_sided_power, passive_unit_response, passive_unit_spectral_metrics)
 
 M, K_SPRING, C = 220.0, 4000.0, 1000.0

@@ -221,7 +221,7 @@ def test_paper_values_only_for_the_packaged_study_as_packaged():
 # ----------------------------------------------------------------------------------------------- pictures
 def test_estimated_transmissibility_matches_the_passive_analytic_one():
     from platform_suspension.models import Passive
-    from platform_suspension.platforms.spectral import passive_unit_response
+    from platform_suspension.study.spectral import passive_unit_response
     from platform_suspension.report.figures_suspension import estimated_transmissibility
     from platform_suspension.simulation import simulate
 

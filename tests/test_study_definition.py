@@ -6,7 +6,7 @@ from pathlib import Path
 import pytest
 
 from platform_suspension.errors import InputError
-from platform_suspension.platforms import PlatePlatform, TwoUnitPlatform
+from platform_suspension.study.platforms import PlatePlatform, TwoUnitPlatform
 from platform_suspension.study import STUDY_TEMPLATE, load_study, paper_study_file
 
 

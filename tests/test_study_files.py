@@ -208,7 +208,7 @@ def test_a_missing_input_is_told_before_the_compiled_models_load():
             (["damper", "identify", "nosuch.csv", "--model", "bouc-wen", "--out", "s.toml"], "nosuch.csv")):
         code = ("import sys\nfrom platform_suspension.cli import main\ntry:\n"
                 f"    main({argv!r})\nexcept SystemExit as e:\n"
-                "    print(e.code, 'numba' in sys.modules, 'platform_suspension.platforms.base' in sys.modules)")
+                "    print(e.code, 'numba' in sys.modules, 'platform_suspension.study.platforms.base' in sys.modules)")
         out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
         assert out.stdout.split() == ["2", "False", "False"], argv
         assert fragment in out.stderr and "Traceback" not in out.stderr and len(out.stderr.splitlines()) == 1

@@ -373,7 +373,7 @@ def sizing(study_file, direction, json_path, out_dir, seed, generations, scales,
 
 def _sized_directions(study) -> list[str]:
     """The directions of a study that have an MR and a passive suspension (one-line error if none)."""
-    from ..platforms import MR_MODELS
+    from ..study.platforms import MR_MODELS
     from ..study.driver import passive_reference
 
     found = [d for d in study.directions

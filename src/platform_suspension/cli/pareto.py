@@ -61,7 +61,7 @@ def pareto(suspension, direction, study_path, excitation, fs, units, columns, st
     from rich.table import Table
 
     from ..excitation import removal_note
-    from ..platforms import FilePlatform
+    from ..study.platforms import FilePlatform
     from ..report import with_provenance
     from ..report.tables import stdout_console
     from ..report.tradeoff import FrontBars

@@ -5,7 +5,7 @@ optimum designs' histories over the window); nothing is simulated here.
 
 * :func:`plot_transmissibility`: |x/u| of every optimised design of one direction against
   frequency: analytic for a passive unit of the two-unit platform (Eq. 1-2,
-  :func:`~platform_suspension.platforms.spectral.passive_unit_response`), estimated for the
+  :func:`~platform_suspension.study.spectral.passive_unit_response`), estimated for the
   others from the stored optimum histories (Welch H1 estimate, cross-spectrum of floor and
   platform displacement over the floor's auto-spectrum).
 * :func:`plot_optimum_histories`: platform and floor displacement, relative displacement,

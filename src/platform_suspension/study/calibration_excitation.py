@@ -14,7 +14,7 @@ axis in two steps, on the realised record (its seed and its T-second window):
    optimum and the ratio f_disp / f_acc at the paper's optimum is as near as possible to
    the paper's. The optimum location does not depend on the amplitude (Eq. 27 is
    normalised), so this step runs in the frequency domain
-   (:mod:`platform_suspension.platforms.spectral`) on the window's spectrum, in
+   (:mod:`platform_suspension.study.spectral`) on the window's spectrum, in
    milliseconds per design. The digging component must keep at least half of the
    Wd-weighted mean square (the digging frequency dominates the study's record).
 2. *Amplitude* - one factor per axis (digging RMS x g, broadband PSD x g^2) so that the
@@ -38,7 +38,7 @@ import numpy as np
 from ..errors import InputError
 from ..iso2631.weightings import weighting_response
 from ..optimization import Problem, Termination, WeightedSum, minimize
-from ..platforms.spectral import SpectralPassiveMetrics, displacement_ratio_bound
+from .spectral import SpectralPassiveMetrics, displacement_ratio_bound
 from .definition import StudyDefinition, load_study
 
 #: Command line that produces the calibration (recorded with it).

@@ -112,7 +112,7 @@ class StudyDefinition:
     name : str
         Name of the study (also the stem of its output files).
     platform_name : str
-        ``"two-unit"`` or ``"plate-3dof"`` (a key of :data:`~platform_suspension.platforms.PLATFORMS`).
+        ``"two-unit"`` or ``"plate-3dof"`` (a key of :data:`~platform_suspension.study.platforms.PLATFORMS`).
     platform : TwoUnitPlatform or PlatePlatform
         The platform object.
     title, citation : str
@@ -341,7 +341,7 @@ def load_study(path=None) -> StudyDefinition:
 def parse_study(doc: Mapping, path: Path) -> StudyDefinition:
     """A :class:`StudyDefinition` from a parsed TOML document read from `path`."""
     # The platform classes import the compiled models (seconds): only when a file is parsed.
-    from ..platforms import PLATFORMS, FilePlatform
+    from .platforms import PLATFORMS, FilePlatform
 
     where = f"study file {path.name}"
     _no_unknown(doc, _SECTIONS, where, "section", prefix="[", suffix="]")
@@ -529,7 +529,7 @@ def _excitation(table: Mapping, path: Path, where: str, number) -> ExcitationSou
 
 
 def _directions(table: Mapping, platform, where: str, number) -> dict[str, Direction]:
-    from ..platforms import Direction
+    from .platforms import Direction
 
     if not table:
         raise InputError(f"{where}: missing [directions.x] / [directions.y]; add at least one direction")
@@ -560,7 +560,7 @@ def _directions(table: Mapping, platform, where: str, number) -> dict[str, Direc
 
 def _cases(table: Mapping, directions: Mapping, where: str, base_dir: Path) -> tuple[SuspensionCase, ...]:
     from ..models import available_parameter_sets
-    from ..platforms import MODEL_VARIABLES, MR_MODELS, SuspensionCase
+    from .platforms import MODEL_VARIABLES, MR_MODELS, SuspensionCase
 
     if not table:
         raise InputError(f"{where}: no [suspensions.NAME.DIRECTION] table; add e.g. [suspensions.passive.x] "

@@ -27,8 +27,8 @@ from typing import Mapping, Sequence
 import numpy as np
 
 from ..errors import InputError, SimulationError, in_context
-from ..platforms import TwoUnitPlatform
-from ..platforms.base import STROKE_CONSTRAINT, check_window, stroke_constraint
+from .platforms import TwoUnitPlatform
+from .platforms.base import STROKE_CONSTRAINT, check_window, stroke_constraint
 from ..simulation.floor import floor_reference
 from .scheduler import LocalScheduler, ScheduledEvaluation, UnitTask, evaluate_block, split
 from .warnings import bound_warnings, warn_command_ranges

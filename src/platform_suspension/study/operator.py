@@ -155,7 +155,7 @@ def _only(study, suspension: str, what: str):
 def _platform_axes(study, cases, record, start_s: float, duration_s: float) -> dict[str, np.ndarray]:
     """The platform's absolute acceleration in each of its directions, on the record's mean-
     and trend-free acceleration (no band removal)."""
-    from ..platforms import OptimisationUnit
+    from .platforms import OptimisationUnit
     from ..simulation import simulate
 
     out = {}
@@ -227,7 +227,7 @@ def operator_exposure(record, platform_study, platform_suspension: str, seat_stu
     OperatorResult
     """
     from ..iso2631 import working_day_exposure
-    from ..platforms import FilePlatform, TwoUnitPlatform
+    from .platforms import FilePlatform, TwoUnitPlatform
     from .driver import run_study, with_highpass
 
     working_day_exposure({"x": 0.0}, exposure_h)  # a bad exposure fails before any work

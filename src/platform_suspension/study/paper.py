@@ -62,7 +62,7 @@ def paper_view(study, result) -> PaperView:
 
 def _findings(study, result):
     """Computed statements of where the reproduction cannot match the paper, with evidence."""
-    from ..platforms.spectral import displacement_ratio_bound
+    from .spectral import displacement_ratio_bound
 
     paper = study.paper
     if study.platform.unit_per_direction:

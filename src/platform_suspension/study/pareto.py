@@ -20,7 +20,7 @@ import numpy as np
 from ..errors import InputError
 from ..models import command_range_notices_silenced
 from ..optimization import NSGA2, DesignVariable, ParetoFront, Problem, Termination, pareto
-from ..platforms import OptimisationUnit
+from .platforms import OptimisationUnit
 from .scheduler import LocalScheduler, ScheduledEvaluation, UnitTask
 from .warnings import warn_command_ranges
 

@@ -25,8 +25,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..errors import InputError
-from ..platforms import SuspensionCase, TwoUnitEvaluation
-from ..platforms.base import unit_template
+from .platforms import SuspensionCase, TwoUnitEvaluation
+from .platforms.base import unit_template
 
 #: Names ``make_scheduler`` takes besides a cluster address.
 SCHEDULERS = ("local", "dask")

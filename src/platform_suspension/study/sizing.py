@@ -39,7 +39,7 @@ import numpy as np
 
 from ..errors import InputError
 from ..models import command_range_notices_silenced
-from ..platforms import OptimisationUnit
+from .platforms import OptimisationUnit
 
 #: Zero-command (off-state) coefficients per model.
 OFF_STATE_PARAMETERS = {
@@ -215,10 +215,10 @@ def damper_sizing(direction: str = "x", *, force_scales: Sequence[float] | None 
     .. [1] The study, Eq. 8-27 and Table 1.
     """
     from ..models import SUSPENSION_TYPES
-    from ..platforms import MR_MODELS
+    from .platforms import MR_MODELS
     from ..optimization import DifferentialEvolution, Problem, Termination, WeightedSum, minimize
-    from ..platforms import TwoUnitEvaluation
-    from ..platforms.base import case_variables, check_window
+    from .platforms import TwoUnitEvaluation
+    from .platforms.base import case_variables, check_window
     from .definition import StudyDefinition, load_study
     from .driver import load_excitation, optimise_case, passive_reference, with_highpass
 

@@ -26,8 +26,8 @@ from __future__ import annotations
 import warnings
 
 from ..models import CommandRangeWarning, command_range_notices_silenced
-from ..platforms import MR_MODELS
-from ..platforms.base import unit_template
+from .platforms import MR_MODELS
+from .platforms.base import unit_template
 
 #: What a user can do about an optimum on a bound.
 _WIDEN = ("widen the interval: --interval {s}.{v}=LO:HI (reproduce, study run) or {v} = [lo, hi] in "
@@ -168,7 +168,7 @@ def end_stop_warning(case) -> str | None:
 
 def stroke_notes(study) -> list[str]:
     """A note for each direction of a study that gives no stroke (a platform that takes one)."""
-    from ..platforms import FilePlatform
+    from .platforms import FilePlatform
 
     if isinstance(study.platform, FilePlatform):
         if study.platform.stroke_m is None:

@@ -14,9 +14,9 @@ from typing import Sequence
 
 import numpy as np
 
-from ..errors import InputError
-from ..models import SPRINGS_PER_UNIT
-from ..optimization import Problem, design_columns
+from ...errors import InputError
+from ...models import SPRINGS_PER_UNIT
+from ...optimization import Problem, design_columns
 from .base import (
     OBJECTIVES,
     STROKE_CONSTRAINT,
@@ -75,7 +75,7 @@ class TwoUnitEvaluation:
         self.stroke_m = stroke_m
 
     def __call__(self, X) -> dict[str, np.ndarray]:
-        from ..simulation import simulate_batch
+        from ...simulation import simulate_batch
 
         designs = design_columns(X, self.names)
         if self.k_factor != 1.0 and "k" in designs:
@@ -169,7 +169,7 @@ class TwoUnitPlatform:
 
     def passive_transmissibility(self, study, case, frequency) -> np.ndarray:
         """A passive case's transmissibility |x/u| at `frequency` [Hz], analytic (Eq. 1-2)."""
-        from .spectral import passive_unit_response
+        from ..spectral import passive_unit_response
 
         k = case.parameters["k"] * self.k_factor(study, case.direction)
         t, _ = passive_unit_response(frequency, k, case.parameters["c"], study.directions[case.direction].mass_kg)
@@ -184,7 +184,7 @@ class TwoUnitPlatform:
 
     def run_optimum(self, study, unit: OptimisationUnit, record, result) -> OptimumRun:
         """The optimum's metrics (from the optimisation) and its time histories (one simulation)."""
-        from ..simulation import simulate
+        from ...simulation import simulate
 
         case = unit.cases[0]
         direction = study.directions[case.direction]

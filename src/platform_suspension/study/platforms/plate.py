@@ -24,10 +24,10 @@ from types import MappingProxyType
 
 import numpy as np
 
-from ..errors import InputError
-from ..models import SPRINGS_PER_UNIT
-from ..models.plate import DEFAULT_PLATE_GEOMETRY_FILE, PLATE_AXES, PlateGeometry, PlateSuspension, load_plate_geometry
-from ..optimization import DesignVariable, OptimizationResult, Problem, design_columns
+from ...errors import InputError
+from ...models import SPRINGS_PER_UNIT
+from ...models.plate import DEFAULT_PLATE_GEOMETRY_FILE, PLATE_AXES, PlateGeometry, PlateSuspension, load_plate_geometry
+from ...optimization import DesignVariable, OptimizationResult, Problem, design_columns
 from .base import OBJECTIVES, CaseOutcome, History, OptimisationUnit, OptimumRun, case_variables, check_templates, \
     check_window, mr_identity, unit_template
 
@@ -65,7 +65,7 @@ class PlateEvaluation:
         self.weighting = weighting
 
     def __call__(self, X) -> dict[str, np.ndarray]:
-        from ..simulation.plate import simulate_plate_batch
+        from ...simulation.plate import simulate_plate_batch
 
         m = simulate_plate_batch(self.template, design_columns(X, self.names), self.record, self.integration_time_s,
                                  start=self.start_s, weighting=self.weighting)
@@ -194,7 +194,7 @@ class PlatePlatform:
         geometry with N != 4 springs in the case's direction shares 4k among them, so the case
         also carries ``springs`` (N) and ``k_per_spring_N_per_m`` (4k / N, each physical spring).
         """
-        from ..simulation.plate import simulate_plate
+        from ...simulation.plate import simulate_plate
 
         optimum = self.template(study, unit).replace(**result.parameters)
         run = simulate_plate(optimum, record, study.integration_time_s, start=study.window_start_s)

@@ -1,7 +1,7 @@
 """What every platform shares: a study's cases as the platforms read them, and what they return.
 
-A platform object (:class:`~platform_suspension.platforms.two_unit.TwoUnitPlatform`,
-:class:`~platform_suspension.platforms.plate.PlatePlatform`) turns the cases of a study into
+A platform object (:class:`~platform_suspension.study.platforms.two_unit.TwoUnitPlatform`,
+:class:`~platform_suspension.study.platforms.plate.PlatePlatform`) turns the cases of a study into
 optimisation problems and turns an optimum into the numbers and time histories a report
 needs. It reads the study through a few attributes only (``directions``, ``cases``,
 ``integration_time_s``, ``window_start_s``, ``weighting``), so it does not depend on the
@@ -16,8 +16,8 @@ from typing import Mapping
 
 import numpy as np
 
-from ..errors import InputError, in_context
-from ..optimization import DesignVariable, OptimizationResult
+from ...errors import InputError, in_context
+from ...optimization import DesignVariable, OptimizationResult
 
 #: Models a case may name (keys of ``platform_suspension.models.SUSPENSION_TYPES``) and their
 #: design variables, in order.
@@ -260,7 +260,7 @@ def unit_template(case: SuspensionCase, k_factor: float = 1.0):
     -------
     Passive, Skyhook, MRBoucWen or MRLuGre
     """
-    from ..models import SUSPENSION_TYPES
+    from ...models import SUSPENSION_TYPES
 
     cls = SUSPENSION_TYPES[case.model]
     values = {v.name: v.midpoint for v in case.variables}
@@ -280,7 +280,7 @@ def check_templates(study, where: str = "study") -> None:
     The model's notice of a command above its set's range (the interval's midpoint) is not
     repeated here: a finished study warns of the interval itself.
     """
-    from ..models import command_range_notices_silenced
+    from ...models import command_range_notices_silenced
 
     for case in study.cases:
         try:

@@ -25,8 +25,8 @@ from typing import Mapping
 
 import numpy as np
 
-from ..errors import InputError
-from ..optimization import DesignVariable, Problem, design_columns
+from ...errors import InputError
+from ...optimization import DesignVariable, Problem, design_columns
 from .base import (
     OBJECTIVES,
     STROKE_CONSTRAINT,
@@ -67,7 +67,7 @@ class StructureEvaluation:
         self.start_s = float(start_s)
 
     def __call__(self, X) -> dict[str, np.ndarray]:
-        from ..simulation.structure_run import simulate_structure_batch
+        from ...simulation.structure_run import simulate_structure_batch
 
         batch = simulate_structure_batch(self.structure, design_columns(X, self.names), self.record,
                                          self.integration_time_s, start_s=self.start_s)
@@ -119,7 +119,7 @@ class FilePlatform:
     @classmethod
     def from_file(cls, name_or_path: str, options: Mapping, where: str = "study", base_dir=None) -> "FilePlatform":
         """The platform of a study's ``[study].platform`` and its ``[platform]`` options."""
-        from .files import load_platform
+        from ...platforms.files import load_platform
 
         extra = [k for k in options if k not in FILE_PLATFORM_OPTIONS]
         if extra:
@@ -152,7 +152,7 @@ class FilePlatform:
 
     def parse_cases(self, table: Mapping, directions: Mapping, where: str) -> tuple[SuspensionCase, ...]:
         """The cases of ``[suspensions.NAME]`` tables of ``element.value = [lower, upper]`` or fixed values."""
-        from ..simulation.structure_run import BATCH_VALUES, batch_key
+        from ...simulation.structure_run import BATCH_VALUES, batch_key
 
         if not table:
             raise InputError(f"{where}: no [suspensions.NAME] table; add e.g. [suspensions.passive] with "
@@ -265,7 +265,7 @@ class FilePlatform:
 
     def run_optimum(self, study, unit: OptimisationUnit, record, result) -> OptimumRun:
         """The optimum's metrics (from the optimisation), its histories and its elements (one run)."""
-        from ..simulation.structure_run import simulate_structure
+        from ...simulation.structure_run import simulate_structure
 
         case = unit.cases[0]
         structure = self.structure_of(case, dict(result.parameters))
@@ -310,7 +310,7 @@ def _model_first(values: Mapping) -> dict:
 
 
 def _unit(element, var: str) -> str:
-    from ..simulation.structure import VALUE_UNITS
+    from ...simulation.structure import VALUE_UNITS
 
     if var == "command":
         return element.suspension(warn=False).command_unit or ""
