@@ -165,3 +165,17 @@ def test_token_digits_match_the_scalar_definition(fmt):
     tokens = [fmt % v for v in values]
     got = text_files._token_digits(np.array([t.encode() for t in tokens], dtype="S40"))
     assert got == _reference_digits(tokens)
+
+
+def test_record_files_lists_what_the_loader_reads(tmp_path):
+    from platform_suspension.excitation import export_csv, from_arrays, load, record_files
+
+    record = from_arrays(100.0, x=np.sin(np.arange(300) / 10.0), name="run")
+    export_csv(record, tmp_path / "b.csv")
+    (tmp_path / "a.dat").write_text((tmp_path / "b.csv").read_text())
+    (tmp_path / "notes.png").write_bytes(b"\x89PNG")
+    files = record_files(tmp_path)
+    assert [p.name for p in files] == ["a.dat", "b.csv"]
+    assert all(load(p).n_samples == 300 for p in files)
+    with pytest.raises(InputError, match="no record files match"):
+        record_files(tmp_path / "*.mat")

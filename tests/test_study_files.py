@@ -189,8 +189,8 @@ def test_a_command_interval_beyond_the_damper_sets_range_is_warned_of_once(small
 
 
 def test_a_missing_input_is_told_before_the_compiled_models_load():
-    """A missing study, record or platform file (and an unknown ISO 7096 class) is named by a
-    process that has imported neither numba nor the study's platform classes."""
+    """A missing study, record or platform file, a folder without records (and an unknown ISO 7096
+    class) is named by a process that has imported neither numba nor the study's platform classes."""
     import subprocess
     import sys
 
@@ -205,7 +205,10 @@ def test_a_missing_input_is_told_before_the_compiled_models_load():
             (["simulate", "--platform", "seat", "--excitation", "nosuch.csv"], "nosuch.csv"),
             (["seat-test", "--classes", "EM10"], "EM10"),
             (["damper", "predict", "spencer_1997_sd1000", "nosuch.csv", "--out", "p.csv"], "nosuch.csv"),
-            (["damper", "identify", "nosuch.csv", "--model", "bouc-wen", "--out", "s.toml"], "nosuch.csv")):
+            (["damper", "identify", "nosuch.csv", "--model", "bouc-wen", "--out", "s.toml"], "nosuch.csv"),
+            (["fleet", "evaluate", "nosuch_runs", "--suspension", "passive"], "nosuch_runs"),
+            (["fleet", "optimise", "nosuch_runs/*.csv", "--suspension", "passive", "--direction", "x"],
+             "nosuch_runs/*.csv")):
         code = ("import sys\nfrom platform_suspension.cli import main\ntry:\n"
                 f"    main({argv!r})\nexcept SystemExit as e:\n"
                 "    print(e.code, 'numba' in sys.modules, 'platform_suspension.study.platforms.base' in sys.modules)")

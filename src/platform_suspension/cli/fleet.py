@@ -88,6 +88,13 @@ def evaluate(source, suspension, study_path, fs, units, columns, highpass_hz, st
     high-pass removed a large share of the floor's weighted vibration. --out DIR holds
     fleet.json, fleet.csv and fleet.png.
     """
+    from ..excitation.loaders import record_files
+
+    check_outputs(json_path, out_dir)
+    window_args(start, duration)
+    values = parse_params(params)
+    files = record_files(source)  # a wrong folder is told before the models load
+
     from rich.markup import escape
     from rich.table import Table
 
@@ -96,15 +103,11 @@ def evaluate(source, suspension, study_path, fs, units, columns, highpass_hz, st
     from ..report.tables import stdout_console
     from ..report.tradeoff import fleet_summary_rows, plot_fleet
     from ..study import load_study
-    from ..study.fleet import evaluate_fleet, record_files
+    from ..study.fleet import evaluate_fleet
     from ..study.scheduler import make_scheduler
 
-    check_outputs(json_path, out_dir)
-    window_args(start, duration)
-    values = parse_params(params)
     study = load_study(study_path)
     directions = ("x", "y") if direction == "both" else (direction,)
-    files = record_files(source)
     with make_scheduler(scheduler) as sched, progress_bar("records") as bar:
         result = evaluate_fleet(files, suspension, values, study=study, directions=directions, fs=fs, units=units,
                                 columns=columns, highpass_hz=highpass_hz, start_s=start, duration_s=duration,
@@ -162,6 +165,13 @@ def optimise(source, suspension, study_path, fs, units, columns, highpass_hz, st
     share of the floor's weighted vibration. --out DIR holds fleet_optimum.json, .csv and .png
     (the records' a_w, the floor's and the travel at the optimum).
     """
+    from ..excitation.loaders import record_files
+
+    check_outputs(json_path, out_dir)
+    window_args(start, duration)
+    bounds = parse_intervals(intervals)
+    files = record_files(source)  # a wrong folder is told before the models load
+
     from rich.markup import escape
     from rich.table import Table
 
@@ -171,14 +181,10 @@ def optimise(source, suspension, study_path, fs, units, columns, highpass_hz, st
     from ..report.tables import stdout_console
     from ..report.tradeoff import plot_fleet
     from ..study import load_study
-    from ..study.fleet import optimise_fleet, record_files
+    from ..study.fleet import optimise_fleet
     from ..study.scheduler import make_scheduler
 
-    check_outputs(json_path, out_dir)
-    window_args(start, duration)
-    bounds = parse_intervals(intervals)
     study = load_study(study_path)
-    files = record_files(source)
     with make_scheduler(scheduler) as sched:
         result = optimise_fleet(files, suspension, direction, study=study, aggregate_by=aggregate_by,
                                 intervals=bounds or None, fs=fs, units=units, columns=columns,

@@ -6,7 +6,7 @@ platform models are driven with (:func:`integrate_acceleration`, 0-1 Hz removed 
 study). Records come from files (:func:`load`: CSV, MATLAB .mat, NumPy .npz/.npy), from
 arrays (:func:`from_arrays`), or from the embedded synthetic bucket-wheel excavator cabin
 model (:func:`excavator_cabin`, parameters :class:`ExcavatorCabinParameters` read by
-:func:`load_cabin_parameters`); :func:`export_csv` writes any record in the loader's format. :func:`default_window` gives a
+:func:`load_cabin_parameters`); :func:`export_csv` writes any record in the loader's format, :func:`record_files` lists a folder's (or a glob pattern's) record files. :func:`default_window` gives a
 record's default simulation window, :func:`highpassed_acceleration` the floor acceleration
 after the integration's high-pass (the rigid-mount reference) and :func:`record_provenance`
 where a record came from (its file's path and SHA-256, sampling rate and units).
@@ -26,7 +26,7 @@ from .iso7096 import (
     iso7096_record,
     iso7096_target_psd,
 )
-from .loaders import STANDARD_GRAVITY, export_csv, load, parse_columns
+from .loaders import STANDARD_GRAVITY, export_csv, load, parse_columns, record_files
 from .record import (AXES, STUDY_WINDOW_S, AxisMotion, Record, default_window, from_arrays, highpassed_acceleration,
                      record_provenance)
 from .synthetic import (
@@ -66,5 +66,6 @@ __all__ = [
     "load",
     "load_cabin_parameters",
     "parse_columns",
+    "record_files",
     "record_provenance",
 ]

@@ -81,7 +81,32 @@ FORMATS = {".csv": "csv", ".txt": "csv", ".dat": "csv", ".mat": "mat", ".npz": "
 
 # Shared with other readers of sampled text data (e.g. the damper test reader).
 __all__ = ["COMMENT_KEY_VALUE", "FORMATS", "STANDARD_GRAVITY", "UNIT_TAG", "export_csv", "is_number", "load",
-           "parse_columns", "printed_resolution", "rate_from_time", "split_fields"]
+           "parse_columns", "printed_resolution", "rate_from_time", "record_files", "split_fields"]
+
+
+def record_files(source) -> list[Path]:
+    """The record files of a folder (its files of a format :func:`load` reads, :data:`FORMATS`) or
+    of a glob pattern, sorted.
+
+    Raises
+    ------
+    InputError
+        Nothing matched.
+    """
+    import glob
+
+    text = os.fspath(source)
+    path = Path(text)
+    if path.is_dir():
+        files = sorted(p for p in path.iterdir() if p.is_file() and p.suffix.lower() in FORMATS)
+        if not files:
+            raise InputError(f"folder {text!r} holds no record files ({', '.join(FORMATS)}); "
+                             "give a folder of records or a glob pattern")
+        return files
+    files = sorted(Path(p) for p in glob.glob(text) if Path(p).is_file())
+    if not files:
+        raise InputError(f"no record files match {text!r}; give a folder of records or a glob pattern like 'runs/*.csv'")
+    return files
 
 def load(path, fs: float | None = None, *, units: str | None = None, columns=None,
          min_duration_s: float | None = None) -> Record:

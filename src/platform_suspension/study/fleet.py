@@ -16,7 +16,6 @@ runs on a scheduler (:mod:`.scheduler`), bit-identical whatever it is.
 
 from __future__ import annotations
 
-import glob as globmod
 import os
 from collections import deque
 from dataclasses import dataclass, field
@@ -27,14 +26,13 @@ from typing import Mapping, Sequence
 import numpy as np
 
 from ..errors import InputError, SimulationError, in_context
+from ..excitation.loaders import record_files
 from .platforms import TwoUnitPlatform
 from .platforms.base import STROKE_CONSTRAINT, check_window, stroke_constraint
 from ..simulation.floor import floor_reference
 from .scheduler import LocalScheduler, ScheduledEvaluation, UnitTask, evaluate_block, split
 from .warnings import bound_warnings, warn_command_ranges
 
-#: File suffixes a folder of records is searched for.
-RECORD_SUFFIXES = (".csv", ".txt", ".mat", ".npz", ".npy")
 #: How the records' metrics are combined into the fleet's.
 AGGREGATES = ("mean", "max", "p95")
 #: Errors that make a record skipped rather than the run stopped.
@@ -46,28 +44,6 @@ FLEET_WIDEN = ("widen the interval: --interval {v}=LO:HI (fleet optimise) or {v}
 ROW_KEYS = ("record", "direction", "weighted_rms_acceleration_m_s2", "rms_relative_displacement_m",
             "floor_weighted_rms_acceleration_m_s2", "window_start_s", "window_duration_s", "highpass_hz",
             "peak_relative_displacement_m")
-
-
-def record_files(source) -> list[Path]:
-    """The record files of a folder (its files with a record suffix) or a glob pattern, sorted.
-
-    Raises
-    ------
-    InputError
-        Nothing matched.
-    """
-    text = os.fspath(source)
-    path = Path(text)
-    if path.is_dir():
-        files = sorted(p for p in path.iterdir() if p.is_file() and p.suffix.lower() in RECORD_SUFFIXES)
-        if not files:
-            raise InputError(f"folder {text!r} holds no record files ({', '.join(RECORD_SUFFIXES)}); "
-                             "give a folder of records or a glob pattern")
-        return files
-    files = sorted(Path(p) for p in globmod.glob(text) if Path(p).is_file())
-    if not files:
-        raise InputError(f"no record files match {text!r}; give a folder of records or a glob pattern like 'runs/*.csv'")
-    return files
 
 
 def aggregate(values: np.ndarray, how: str, axis: int = 0) -> np.ndarray:
