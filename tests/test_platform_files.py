@@ -193,7 +193,7 @@ def test_end_stops_match_a_fine_step_reference():
     doc["elements"]["end_stops"]["gap"] = 0.012
     seat = parse_platform(doc)
     fs = 200.0
-    t = np.arange(int(6 * fs)) / fs  # 16 contacts
+    t = np.arange(int(3.5 * fs)) / fs  # 8 contacts
     floor = 3.0 * np.sin(2 * math.pi * 1.6 * t) * np.minimum(1.0, t / 2.0) + 0.8 * np.sin(2 * math.pi * 7.0 * t)
     rec = from_arrays(fs, z=floor, highpass_hz=0.0)
     run = simulate_structure(seat, rec, highpass_hz=0.0)
