@@ -130,7 +130,7 @@ def test_passive_row_recomputed_on_the_calibrated_record_is_the_stored_one(direc
 
 @pytest.mark.slow
 def test_rerunning_the_excitation_calibration_lands_on_the_stored_factors():
-    """The whole calibration (shape fit and amplitude, about a minute of CPU), rerun."""
+    """The whole calibration (shape fit and amplitude, about 20 s of CPU), rerun."""
     from platform_suspension.study.calibration_excitation import calibrate_excitation
 
     cal = calibrate_excitation()
