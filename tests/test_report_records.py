@@ -93,3 +93,23 @@ def test_psd_peak_ignores_a_larger_line_above_the_plotted_range():
     assert fig.axes[0].get_xlim()[0] <= marked[0] <= fig.axes[0].get_xlim()[1]
     texts = " ".join(t.get_text() for ax in fig.axes for t in ax.texts)
     assert "peak 4.00 Hz" in texts and "no peak inside 0.3-100 Hz" in texts
+
+
+def test_a_long_trace_is_drawn_by_its_envelope():
+    """Every span's minimum and maximum are kept, in time order, so the drawn line covers the same
+    extremes; a short trace is drawn as it is."""
+    from platform_suspension.report.figures import envelope
+
+    rng = np.random.default_rng(3)
+    y = rng.standard_t(3, size=64_801)
+    t = np.arange(y.size) / 400.0
+    te, ye = envelope(t, y, bins=2000)
+    assert te.size == 4000 and np.all(np.diff(te) >= 0)
+    assert set(ye) <= set(y) and ye.min() == y.min() and ye.max() == y.max()
+    # Each span of 33 samples keeps its own extremes (the one at 1963 is the last, partial one).
+    width = -(-y.size // 2000)
+    for i in (0, 977, 1963):
+        span = y[i * width:(i + 1) * width]
+        assert sorted(ye[2 * i:2 * i + 2]) == [span.min(), span.max()]
+    short = y[:8000]
+    assert np.array_equal(envelope(t[:8000], short, bins=2000)[1], short)

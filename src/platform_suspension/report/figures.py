@@ -41,6 +41,36 @@ def save_figure(fig: Figure, path, dpi: int = 130) -> Path:
     return target
 
 
+def envelope(t, y, bins: int = 2000):
+    """A long trace reduced to its minimum and maximum in each of `bins` spans of samples,
+    in time order: drawn as a line it covers the same pixels as the whole trace at a figure's
+    resolution (a few hundred to a few thousand pixels across), at a fraction of the drawing.
+
+    Parameters
+    ----------
+    t, y : array_like
+        Times [s] and values of the trace, of equal length.
+    bins : int, default 2000
+        Spans; a trace of at most ``4 bins`` samples is returned as it is.
+
+    Returns
+    -------
+    t, y : numpy.ndarray
+        At most ``2 bins`` samples of the trace.
+    """
+    t = np.asarray(t)
+    y = np.asarray(y)
+    if y.size <= 4 * bins:
+        return t, y
+    width = -(-y.size // bins)
+    spans = np.pad(y, (0, bins * width - y.size), mode="edge").reshape(bins, width)  # (the last value repeated)
+    start = width * np.arange(bins)
+    low = np.minimum(start + np.argmin(spans, axis=1), y.size - 1)
+    high = np.minimum(start + np.argmax(spans, axis=1), y.size - 1)
+    index = np.column_stack([np.minimum(low, high), np.maximum(low, high)]).ravel()
+    return t[index], y[index]
+
+
 def plot_excitation(record, axes: Sequence[str] = ("x", "y"), window: tuple[float, float] | None = None) -> Figure:
     """Cabin-floor acceleration and its integrated displacement, per axis.
 
@@ -64,8 +94,8 @@ def plot_excitation(record, axes: Sequence[str] = ("x", "y"), window: tuple[floa
         motion = record.axis(name)
         t = motion.time
         top, middle, bottom = grid[0, j], grid[1, j], grid[2, j]
-        top.plot(t, motion.acceleration, lw=0.3, color=COLOURS["base"])
-        middle.plot(t, 1e3 * motion.displacement, lw=0.4, color="tab:purple")
+        top.plot(*envelope(t, motion.acceleration), lw=0.3, color=COLOURS["base"])
+        middle.plot(*envelope(t, 1e3 * motion.displacement), lw=0.4, color="tab:purple")
         keep = (t >= zoom[0]) & (t <= zoom[1])
         bottom.plot(t[keep], 1e3 * motion.displacement[keep], lw=0.9, color="tab:purple", label="displacement")
         twin = bottom.twinx()
