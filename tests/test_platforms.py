@@ -39,3 +39,11 @@ def test_a_record_too_short_for_the_window_is_refused(two_unit_study):
     unit = two_unit_study.platform.units(two_unit_study)[0]
     with pytest.raises(InputError, match="too short"):
         two_unit_study.platform.problem(two_unit_study, unit, excavator_cabin(duration_s=15.0))
+
+
+def test_the_platform_files_package_points_to_a_studys_platforms():
+    import platform_suspension.platforms as files
+
+    assert callable(files.load_platform)
+    with pytest.raises(AttributeError, match="platform_suspension.study.platforms"):
+        files.PLATFORMS
