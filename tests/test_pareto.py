@@ -76,10 +76,14 @@ def test_passive_front_matches_a_brute_force_grid(short_study, record, passive_f
     assert len(passive_front.front) >= 20
 
 
-def test_front_is_deterministic_for_a_seed(short_study, record, passive_front):
-    again = pareto_case(short_study, "passive", "x", record, population_size=40, generations=40, seed=0)
-    np.testing.assert_array_equal(again.front.X, passive_front.front.X)
-    np.testing.assert_array_equal(again.front.F, passive_front.front.F)
+def test_front_is_deterministic_for_a_seed(short_study, record):
+    # Two short runs of the same seed (a few generations exercise every random draw of the search).
+    first, again = (pareto_case(short_study, "skyhook", "x", record, population_size=12, generations=4, seed=5)
+                    for _ in range(2))
+    np.testing.assert_array_equal(again.front.X, first.front.X)
+    np.testing.assert_array_equal(again.front.F, first.front.F)
+    other = pareto_case(short_study, "skyhook", "x", record, population_size=12, generations=4, seed=6)
+    assert not np.array_equal(other.front.X, first.front.X)  # the seed is what fixes it
 
 
 def test_front_dict_and_table(passive_front):
