@@ -27,13 +27,8 @@ def run(argv, capsys):
 pytestmark = pytest.mark.xdist_group("reproduction")
 
 
-@pytest.fixture
-def full(reproduction):
-    return reproduction
-
-
-def test_json_has_exactly_the_documented_shape(full):
-    doc, _ = full
+def test_json_has_exactly_the_documented_shape(reproduction):
+    doc, _ = reproduction
     assert set(doc) == {"variant", "platform", "excitation", "weight", "integration_time_s", "cases",
                         "total_values", "paper", "warnings", "provenance"}
     assert doc["variant"] == "two-unit" and doc["platform"] == "two-unit"
@@ -55,8 +50,8 @@ def test_json_has_exactly_the_documented_shape(full):
         assert set(t) == {"suspension", "a_v_m_s2", "comfort", "paper"}
 
 
-def test_packaged_study_on_the_default_record_sets_the_paper_beside_ours_with_the_reasons(full):
-    doc, out = full
+def test_packaged_study_on_the_default_record_sets_the_paper_beside_ours_with_the_reasons(reproduction):
+    doc, out = reproduction
     cases = {(c["suspension"], c["direction"]): c for c in doc["cases"]}
     for c in doc["cases"]:
         p = c["paper"]
@@ -76,8 +71,8 @@ def test_packaged_study_on_the_default_record_sets_the_paper_beside_ours_with_th
     assert "cannot match the paper" in out and "6904.5" in out
 
 
-def test_table_is_consistent_and_reproduces_the_papers_mr_improvement(full):
-    doc, _ = full
+def test_table_is_consistent_and_reproduces_the_papers_mr_improvement(reproduction):
+    doc, _ = reproduction
     study = load_study()
     cases = {(c["suspension"], c["direction"]): c for c in doc["cases"]}
     for (suspension, d), c in cases.items():
@@ -99,8 +94,8 @@ def test_table_is_consistent_and_reproduces_the_papers_mr_improvement(full):
         assert t["comfort"] == comfort_class(t["a_v_m_s2"])
 
 
-def test_printed_table_states_the_reference_of_the_displacement(full):
-    _, out = full
+def test_printed_table_states_the_reference_of_the_displacement(reproduction):
+    _, out = reproduction
     assert "Table 1" in out and "static equilibrium" in out and "a little uncomfortable" in out
     assert "100 (1 - a_w / a_w,passive)" in " ".join(out.split())  # the caption wraps at the table's width
     # The caption is text, not markup: a study file's key in brackets is printed as it is written.
@@ -126,10 +121,10 @@ def test_same_seed_gives_the_same_json_bit_for_bit(small_study, tmp_path, capsys
 
 
 @pytest.mark.parametrize("suspension, direction", [("passive", "y"), ("mr", "x")])
-def test_another_seed_gives_the_same_optimum_within_tolerance(full, suspension, direction):
+def test_another_seed_gives_the_same_optimum_within_tolerance(reproduction, suspension, direction):
     from platform_suspension.study import default_record, optimise_case
 
-    doc, _ = full
+    doc, _ = reproduction
     seed0 = next(c for c in doc["cases"] if (c["suspension"], c["direction"]) == (suspension, direction))
     study = load_study()
     case = study.case(suspension, direction)

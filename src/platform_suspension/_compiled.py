@@ -24,8 +24,7 @@ from pathlib import Path
 
 import numba
 
-#: Decorators that make a compiled function (numba's, and this module's :func:`jit`; the package
-#: writes no intrinsics).
+#: Decorators that make a compiled function (numba's, and this module's :func:`jit`).
 COMPILING_DECORATORS = ("jit", "njit", "overload", "overload_method", "register_jitable", "cfunc", "vectorize",
                         "guvectorize")
 

@@ -50,6 +50,7 @@ References
 
 from __future__ import annotations
 
+import glob
 import os
 import warnings
 from pathlib import Path
@@ -93,8 +94,6 @@ def record_files(source) -> list[Path]:
     InputError
         Nothing matched.
     """
-    import glob
-
     text = os.fspath(source)
     path = Path(text)
     if path.is_dir():

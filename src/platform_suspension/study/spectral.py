@@ -115,7 +115,12 @@ def passive_unit_spectral_metrics(k, c, mass, frequency, power, weighting="Wd"):
     """
     f = np.asarray(frequency, dtype=float)
     g = np.asarray(power, dtype=float)
-    return _spectral_metrics(k, c, mass, f, g, np.abs(weighting_response(weighting, f)) ** 2 * g)
+    return _spectral_metrics(k, c, mass, f, g, _weighted_power(weighting, f, g))
+
+
+def _weighted_power(weighting: str, f, g) -> np.ndarray:
+    """``|W(f)|^2 G``: the power the weighted acceleration's lines carry per unit |T|^2."""
+    return np.abs(weighting_response(weighting, f)) ** 2 * g
 
 
 def _spectral_metrics(k, c, mass, f, g, weighted_power):
@@ -170,7 +175,7 @@ class SpectralPassiveMetrics:
         self.mass = float(mass)
         self.weighting = weighting
         self.frequency, self.power = one_sided_power(acceleration, fs)
-        self._weighted_power = np.abs(weighting_response(weighting, self.frequency)) ** 2 * self.power
+        self._weighted_power = _weighted_power(weighting, self.frequency, self.power)
 
     def __call__(self, designs) -> dict[str, np.ndarray]:
         if not isinstance(designs, Mapping):
