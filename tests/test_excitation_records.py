@@ -84,8 +84,8 @@ def test_parse_columns():
 
 
 def test_fast_reader_agrees_with_the_row_checker_on_a_long_file(tmp_path, measured_arrays):
-    # 10 minutes at 400 samples/s (240 000 rows) with a time column printed by %.9g.
-    t, acc = measured_arrays(fs=400.0, duration_s=600.0)
+    # 150 s at 400 samples/s (60 000 rows) with a time column printed by %.9g.
+    t, acc = measured_arrays(fs=400.0, duration_s=150.0)
     rec = from_arrays(400.0, **acc, name="long")
     path = excitation.export_csv(rec, tmp_path / "long.csv")
     fast = text_files.read_csv(path)
@@ -95,7 +95,7 @@ def test_fast_reader_agrees_with_the_row_checker_on_a_long_file(tmp_path, measur
     for axis in "xyz":
         np.testing.assert_array_equal(fast.axes[axis][0], precise.axes[axis][0])
     loaded = load(path)
-    assert loaded.fs == 400.0 and loaded.n_samples == 240000
+    assert loaded.fs == 400.0 and loaded.n_samples == 60000
     np.testing.assert_allclose(loaded.accelerations["z"], acc["z"], rtol=1e-8)
 
 

@@ -9,7 +9,7 @@ from scipy import signal as ss
 from platform_suspension.errors import InputError
 from platform_suspension.iso2631 import resonance, seat_value, transmissibility
 
-FS = 400.0  # lsim holds the input linear between samples: a fine step keeps that exact to 20 Hz
+FS = 400.0  # the response holds the input linear between samples: a fine step keeps that exact to 20 Hz
 FN, ZETA = 2.0, 0.2  # a suspension seat's natural frequency [Hz] and damping ratio
 
 
@@ -17,6 +17,16 @@ def _oscillator(fn=FN, zeta=ZETA):
     """Floor acceleration -> mass acceleration of m x'' + c (x' - u') + k (x - u) = 0 (per unit mass)."""
     wn = 2 * math.pi * fn
     return ss.TransferFunction([2 * zeta * wn, wn ** 2], [1.0, 2 * zeta * wn, wn ** 2])
+
+
+def _respond(u, fn=FN, zeta=ZETA):
+    """The oscillator's response to the samples `u`, the input linear between them (its exact
+    first-order-hold discretisation, as ``scipy.signal.lsim`` integrates it), from rest."""
+    tf = _oscillator(fn, zeta)
+    A, B, C, D = ss.tf2ss(tf.num, tf.den)
+    Ad, Bd, Cd, Dd, _ = ss.cont2discrete((A, B, C, D), 1.0 / FS, method="foh")
+    num, den = ss.ss2tf(Ad, Bd, Cd, Dd)
+    return ss.lfilter(np.ravel(num), den, u)
 
 
 def _analytic(f, fn=FN, zeta=ZETA):
@@ -27,9 +37,8 @@ def _analytic(f, fn=FN, zeta=ZETA):
 @pytest.fixture(scope="module")
 def seat_run():
     rng = np.random.default_rng(5)
-    t = np.arange(int(600 * FS)) / FS
-    floor = rng.standard_normal(t.size)
-    _, seat, _ = ss.lsim(_oscillator(), floor, t)
+    floor = rng.standard_normal(int(600 * FS))
+    seat = _respond(floor)
     return seat, floor
 
 
@@ -62,7 +71,7 @@ def test_seat_value_of_a_unity_system_is_one_and_of_a_sine_its_gain():
     # A steady sine at 4 Hz through the oscillator: SEAT = |T(4 Hz)| (both weighted alike).
     t = np.arange(int(120 * FS)) / FS
     u = np.sin(2 * np.pi * 4.0 * t)
-    _, x, _ = ss.lsim(_oscillator(), u, t)
+    x = _respond(u)
     steady = slice(int(20 * FS), None)  # after the start-up transient
     assert seat_value(x[steady], u[steady], FS) == pytest.approx(float(_analytic(4.0)), rel=0.01)
     # Wd weights a horizontal seat test the same way: the ratio of a sine does not depend on it.
@@ -92,7 +101,7 @@ def test_a_resonance_below_a_high_pass_edge_is_not_read_from_the_neighbouring_bi
     true_peak = f[np.argmax(_analytic(f, 1.3, 0.3))]
     for seed in range(4):
         floor = ss.sosfiltfilt(sos, np.random.default_rng(seed).standard_normal(t.size))
-        _, seat, _ = ss.lsim(_oscillator(1.3, 0.3), floor, t)
+        seat = _respond(floor, 1.3, 0.3)
         h = transmissibility(seat[4000:12000], floor[4000:12000], FS, resolution_hz=0.4)
         assert resonance(h).frequency_hz < 1.0
         r = resonance(h, resolved_only=True)

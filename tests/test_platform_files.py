@@ -186,9 +186,10 @@ def _stop_force(d, dd, k, gap, c):
     return 0.0
 
 
-def test_end_stops_match_a_fine_step_reference():
-    """Contacts, peak stop force and the seat's weighted acceleration against SciPy's LSODA/RK45
-    at a fine step on the same (linearly interpolated) floor acceleration."""
+def test_end_stops_match_an_adaptive_reference():
+    """Contacts, peak stop force and the deflection against SciPy's RK45 (rtol 1e-7) on the same
+    (linearly interpolated) floor acceleration. That reference is within 1.3e-5 of the largest
+    deflection and 4e-6 of the peak force of one with steps of at most 0.2 ms (rtol 1e-9)."""
     doc = tomllib.loads(platform_path("seat").read_text())
     doc["elements"]["end_stops"]["gap"] = 0.012
     seat = parse_platform(doc)
@@ -210,7 +211,7 @@ def test_end_stops_match_a_fine_step_reference():
         acc_occ = -f_cushion / 60.0 - a_b
         return [dv, ov, acc_frame, acc_occ]
 
-    sol = solve_ivp(rhs, (0.0, t[-1]), [0.0, 0.0, 0.0, 0.0], t_eval=t, max_step=2e-4, rtol=1e-9, atol=1e-12)
+    sol = solve_ivp(rhs, (0.0, t[-1]), [0.0, 0.0, 0.0, 0.0], t_eval=t, rtol=1e-7, atol=1e-10)
     d_ref = sol.y[0]
     f_ref = np.array([_stop_force(d, dv, k_stop, gap, c_stop) for d, dv in zip(sol.y[0], sol.y[2])])
     contacts_ref = int(np.sum((np.abs(d_ref[1:]) > gap) & (np.abs(d_ref[:-1]) <= gap)))
