@@ -1,10 +1,11 @@
 """The damper driven by measured histories (simulation/stroke.py) against independent calculations."""
 
+from bisect import bisect_right
 from pathlib import Path
 
 import numpy as np
 import pytest
-from scipy.integrate import solve_ivp
+from scipy.integrate import odeint
 
 from platform_suspension.errors import InputError
 from platform_suspension.models import MRBoucWen, MRLuGre, load_parameter_set
@@ -17,51 +18,63 @@ needs_record = pytest.mark.skipif(not SHARED_RECORD.is_file(),
 
 
 def spencer_reference(params, eta, t, x, v, cmd, t_end):
-    """Spencer et al. (1997) Eq. 1-7 integrated by SciPy (LSODA, tight tolerance).
+    """Spencer et al. (1997) Eq. 1-7 integrated by SciPy's odeint (ODEPACK LSODA, tight tolerance).
 
     States (y, z, u); x, v and the command are interpolated linearly between samples.
-    Written from the paper's equations, independently of the product's kernels.
+    Written from the paper's equations, independently of the product's kernels; the right-hand
+    side works on Python floats (ODEPACK calls it about 50 times per sample).
     """
-    P = params
-    n_exp = P["n"]
+    P = {k: float(value) for k, value in params.items()}
+    alpha_a, alpha_b, c0a, c0b, c1a, c1b, k0 = (P[k] for k in ("alpha_a", "alpha_b", "c0a", "c0b", "c1a", "c1b", "k0"))
+    gamma, beta, A, n_exp = P["gamma"], P["beta"], P["A"], P["n"]
+    ts, xs, vs, cs = (np.asarray(a, dtype=float).tolist() for a in (t, x, v, cmd))
+    last = len(ts) - 1
 
     def inputs(s):
-        return np.interp(s, t, x), np.interp(s, t, v), np.interp(s, t, cmd)
+        if s <= ts[0]:
+            return xs[0], vs[0], cs[0]
+        if s >= ts[last]:
+            return xs[last], vs[last], cs[last]
+        i = bisect_right(ts, s) - 1
+        w = (s - ts[i]) / (ts[i + 1] - ts[i])
+        return xs[i] + w * (xs[i + 1] - xs[i]), vs[i] + w * (vs[i + 1] - vs[i]), cs[i] + w * (cs[i + 1] - cs[i])
 
     def rhs(s, q):
-        y, z, u = q
-        xs, vs, cs = inputs(s)
-        alpha = P["alpha_a"] + P["alpha_b"] * u
-        c0 = P["c0a"] + P["c0b"] * u
-        c1 = P["c1a"] + P["c1b"] * u
-        ydot = (alpha * z + c0 * vs + P["k0"] * (xs - y)) / (c0 + c1)
-        w = vs - ydot
-        zdot = (-P["gamma"] * abs(w) * z * abs(z) ** (n_exp - 1) - P["beta"] * w * abs(z) ** n_exp + P["A"] * w)
-        udot = -eta * (u - cs)
+        y, z, u = float(q[0]), float(q[1]), float(q[2])
+        x_s, v_s, c_s = inputs(s)
+        alpha = alpha_a + alpha_b * u
+        c0 = c0a + c0b * u
+        c1 = c1a + c1b * u
+        ydot = (alpha * z + c0 * v_s + k0 * (x_s - y)) / (c0 + c1)
+        w = v_s - ydot
+        zdot = -gamma * abs(w) * z * abs(z) ** (n_exp - 1) - beta * w * abs(z) ** n_exp + A * w
+        udot = -eta * (u - c_s)
         return [ydot, zdot, udot]
 
-    sol = solve_ivp(rhs, (t[0], t_end), [x[0], 0.0, cmd[0]], method="LSODA", rtol=1e-8, atol=[1e-12, 1e-12, 1e-10],
-                    max_step=0.5 * (t[1] - t[0]), dense_output=True)
-    assert sol.success
     keep = t <= t_end
-    y, z, u = sol.sol(t[keep])
-    xs, vs = x[keep], v[keep]
-    alpha = P["alpha_a"] + P["alpha_b"] * u
-    c0 = P["c0a"] + P["c0b"] * u
-    c1 = P["c1a"] + P["c1b"] * u
-    ydot = (alpha * z + c0 * vs + P["k0"] * (xs - y)) / (c0 + c1)
-    return c1 * ydot + P["k1"] * (xs - P["x0"])
+    states, info = odeint(rhs, [x[0], 0.0, cmd[0]], t[keep], tfirst=True, rtol=1e-8, atol=[1e-12, 1e-12, 1e-10],
+                          hmax=0.5 * (t[1] - t[0]), mxstep=100000, full_output=True)
+    assert info["message"] == "Integration successful.", info["message"]
+    y, z, u = states.T
+    x_k, v_k = x[keep], v[keep]
+    alpha = alpha_a + alpha_b * u
+    c0 = c0a + c0b * u
+    c1 = c1a + c1b * u
+    ydot = (alpha * z + c0 * v_k + k0 * (x_k - y)) / (c0 + c1)
+    return c1 * ydot + P["k1"] * (x_k - P["x0"])
 
 
-def _load():
+@pytest.fixture(scope="module")
+def shared_test():
+    """The shared SD-1000 record, read once for this module's tests."""
     from platform_suspension.identification import load_damper_test
 
     return load_damper_test(SHARED_RECORD)
 
 
 @needs_record
-def test_published_set_predicts_shared_record_like_an_independent_integration():
-    test = _load()
+def test_published_set_predicts_shared_record_like_an_independent_integration(shared_test):
+    test = shared_test
     r = damper_force_response("spencer_1997_sd1000", test.displacement, test.velocity, test.command, test.fs)
     full = r.normalised_rms_error(test.force)
     assert 0.22 < full < 0.26, full  # about 0.24, as published for this set and record
@@ -81,8 +94,8 @@ def test_published_set_predicts_shared_record_like_an_independent_integration():
 
 
 @needs_record
-def test_command_filter_matters_on_the_shared_record():
-    test = _load()
+def test_command_filter_matters_on_the_shared_record(shared_test):
+    test = shared_test
     with_filter = damper_force_response("spencer_1997_sd1000", test.displacement, test.velocity, test.command,
                                         test.fs, substeps=2)
     without = damper_force_response("spencer_1997_sd1000", test.displacement, test.velocity, test.command,
