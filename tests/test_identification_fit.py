@@ -62,8 +62,9 @@ def test_round_trip_recovers_a_known_sets_force_within_its_noise(tmp_path):
     start_err = normalised_rms_error(
         damper_force_response(start, test.displacement, test.velocity, test.command, test.fs).force, test.force)
     assert start_err > 3 * noise_level  # the start is clearly wrong
-    result = identify_damper(test, start_from=start, train_fraction=0.7, seed=1, maxiter=6, popsize=3,
-                             polish_evaluations=400, stride=2, substeps=1, fit_delay=False)
+    # One generation of the global search: the least-squares polish takes the start to the truth.
+    result = identify_damper(test, start_from=start, train_fraction=0.7, seed=1, maxiter=1, popsize=2,
+                             polish_evaluations=300, stride=2, substeps=1, fit_delay=False)
     train, = result.error("training")
     valid, = result.error("validation")
     # Against the noisy measurement: at the noise level; against the noise-free truth: far below it.
@@ -113,7 +114,7 @@ def test_a_start_without_filter_is_a_candidate_and_held_out_data_continue_the_re
     test, true_force = lugre_test(truth)
     split = test.segment(0.0, 0.6).n_samples
     noise_held_out = np.std(test.force[split:] - true_force[split:]) / np.std(test.force[split:])
-    result = identify_damper(test, model="lugre", seed=1, maxiter=4, popsize=3, polish_evaluations=200,
+    result = identify_damper(test, model="lugre", seed=1, maxiter=1, popsize=2, polish_evaluations=100,
                              substeps=1, stride=2)
     (start_train, start_valid), (train, valid) = result.start_errors, result.errors
     assert train.normalised_rms_error <= 1.02 * start_train.normalised_rms_error
@@ -132,8 +133,10 @@ def test_a_start_without_filter_is_a_candidate_and_held_out_data_continue_the_re
 
 def test_a_command_filter_is_found_from_a_start_without_one():
     truth = _with_filter(load_parameter_set("lord_rd1097_lugre_assumed"), 40.0)  # 25 ms
-    test, _ = lugre_test(truth)
-    result = identify_damper(test, model="lugre", seed=1, maxiter=8, popsize=4, polish_evaluations=200,
+    # 3 s of record; from the start (no filter, tau = 0) the least-squares polish finds the filter
+    # whatever the seed of the one generation of global search.
+    test, _ = lugre_test(truth, duration=3.0)
+    result = identify_damper(test, model="lugre", seed=1, maxiter=1, popsize=2, polish_evaluations=300,
                              substeps=1, stride=2)
     assert "tau" in [v.name for v in result.variables]
     assert result.parameters["eta"] == pytest.approx(40.0, rel=0.1)
@@ -165,12 +168,12 @@ def test_bad_settings_are_input_errors():
 @pytest.mark.slow
 @pytest.mark.skipif(not SHARED_RECORD.is_file(), reason=f"shared SD-1000 test record not found at {SHARED_RECORD}")
 def test_identification_on_the_shared_record_beats_the_published_set():
-    # The record's first quarter (6.2 s), trained on its first 60 % and validated on the rest, with
-    # about a tenth of the default search budget (popsize 4, maxiter 6, 80 polishing evaluations):
-    # 0.176 / 0.178 against the published set's 0.226 (the README's 0.173 / 0.178 are the default
-    # run's on the whole record).
-    test = load_damper_test(SHARED_RECORD).segment(0.0, 0.25)
-    result = identify_damper(test, seed=0, popsize=4, maxiter=6, polish_evaluations=80)
+    # The record's first 15 % (3.7 s), trained on its first 60 % and validated on the rest, with one
+    # generation of global search (which does not leave the start set here, nor does one of popsize
+    # 4, maxiter 6) and 80 polishing evaluations: 0.175 / 0.178 against the published set's
+    # 0.227 / 0.226 (the README's 0.173 / 0.178 are the default run's on the whole record).
+    test = load_damper_test(SHARED_RECORD).segment(0.0, 0.15)
+    result = identify_damper(test, seed=0, popsize=2, maxiter=1, polish_evaluations=80)
     train, = result.error("training")
     valid, = result.error("validation")
     start_train, = (e for e in result.start_errors if e.role == "training")
