@@ -59,19 +59,34 @@ def test_predict_on_the_shared_record(tmp_path):
     assert 0.22 < json.loads(js.read_text())["normalised_rms_error"] < 0.26
 
 
-def test_identify_writes_a_loadable_set_and_figures(tmp_path):
-    record, _ = _small_record(tmp_path, n=1200)
-    out = tmp_path / "fitted.toml"
-    figs = tmp_path / "figs"  # created by the command, as the README's `--figures fit`
-    res = CliRunner().invoke(damper, ["identify", str(record), "--out", str(out), "--maxiter", "2", "--popsize", "2",
-                                      "--seed", "3", "--figures", str(figs), "--no-delay"])
+@pytest.fixture(scope="module")
+def identified(tmp_path_factory):
+    """One `damper identify` run for the tests of its outputs: bounds 2 % either side of a perturbed
+    start (the perturbed truth lies outside them for several coefficients), with --json and a
+    --figures folder that does not exist yet (created by the command, as the README's `--figures
+    fit`). Returns the folder of its files and the run's result; its tests share an xdist group."""
+    tmp = tmp_path_factory.mktemp("identify")
+    with pytest.MonkeyPatch.context() as mp:
+        mp.syspath_prepend(str(Path(__file__).parent))
+        record, _ = _small_record(tmp, n=1200)
+        start = _perturbed(tmp)
+    res = CliRunner().invoke(damper, ["identify", str(record), "--out", str(tmp / "fitted.toml"), "--maxiter", "2",
+                                      "--popsize", "2", "--seed", "3", "--no-delay", "--span", "1.02",
+                                      "--json", str(tmp / "fit.json"), "--start-from", str(start),
+                                      "--figures", str(tmp / "figs")])
+    return tmp, res
+
+
+@pytest.mark.xdist_group("damper-identify")
+def test_identify_writes_a_loadable_set_and_figures(identified):
+    tmp, res = identified
     assert res.exit_code == 0, res.output
-    pset = load_parameter_set(out)
+    pset = load_parameter_set(tmp / "fitted.toml")
     assert pset.status == "identified"
     assert pset.identification["seed"] == 3
     assert "damper identify" in pset.identification["command"]
     assert {e["role"] for e in pset.identification["errors"]} == {"training", "validation"}
-    assert sorted(p.name for p in figs.iterdir()) == ["fitted_1_training.png", "fitted_2_validation.png"]
+    assert sorted(p.name for p in (tmp / "figs").iterdir()) == ["fitted_1_training.png", "fitted_2_validation.png"]
 
 
 @pytest.mark.parametrize("args, match", [
@@ -170,15 +185,12 @@ def test_predict_figures_on_a_file_is_a_one_line_error(tmp_path):
     assert not (tmp_path / "p.csv").exists()
 
 
-def test_identify_names_the_parameters_that_ended_on_a_bound(tmp_path):
+@pytest.mark.xdist_group("damper-identify")
+def test_identify_names_the_parameters_that_ended_on_a_bound(identified):
     import tomllib
 
-    record, _ = _small_record(tmp_path, n=1200)
-    out, js = tmp_path / "fitted.toml", tmp_path / "fit.json"
-    # Bounds 2 % either side of the start: the perturbed truth lies outside them for several coefficients.
-    res = CliRunner().invoke(damper, ["identify", str(record), "--out", str(out), "--maxiter", "2", "--popsize", "2",
-                                      "--seed", "3", "--no-delay", "--span", "1.02", "--json", str(js),
-                                      "--start-from", str(_perturbed(tmp_path)), "--figures", str(tmp_path / "f")])
+    tmp, res = identified
+    out, js = tmp / "fitted.toml", tmp / "fit.json"
     assert res.exit_code == 0, res.output
     doc = json.loads(js.read_text())
     hits = doc["at_bound"]
@@ -196,7 +208,6 @@ def test_identify_names_the_parameters_that_ended_on_a_bound(tmp_path):
         assert "widen the bounds" in line or "check" in line
     assert any(h["upper"] / h["lower"] == pytest.approx(1.02 ** 2) for h in hits)
     assert "widen the bounds (--span" in res.stderr
-    assert (tmp_path / "f" / "fitted_1_training.png").is_file()
 
 
 def _perturbed(tmp_path):
@@ -215,17 +226,31 @@ def test_identify_refuses_a_figures_folder_it_cannot_create_before_any_work(tmp_
 
 
 def test_sizing_creates_its_out_folder_beside_other_files(tmp_path):
+    from platform_suspension.study import paper_study_file
+
+    # The paper's two-unit study on a 4 s window (its own sizing has its own tests): each run is
+    # mostly its figure.
+    study = tmp_path / "short.toml"
+    text = paper_study_file("two-unit").read_text()
+    for old, new in (("integration_time_s = 20.0", "integration_time_s = 4.0"), ("window_start_s = 10.0",
+                                                                                 "window_start_s = 2.0")):
+        assert old in text
+        text = text.replace(old, new)
+    study.write_text(text)
     out = tmp_path / "sizing"
-    args = ["sizing", "--generations", "1", "--scales", "0.5", "--off-state", "none", "--delays-ms", "none"]
-    res = CliRunner().invoke(damper, args + ["--out", str(out)])
+    args = ["sizing", "--study", str(study), "--generations", "1", "--scales", "0.5", "--off-state", "none",
+            "--delays-ms", "none"]
+    res = CliRunner().invoke(damper, args + ["--out", str(out), "--direction", "x"])
     assert res.exit_code == 0, res.output
-    assert sorted(p.name for p in out.iterdir()) == ["damper_sizing_x.json", "damper_sizing_x.png"]
-    doc = json.loads((out / "damper_sizing_x.json").read_text())
+    stem = "two-unit_damper_sizing"
+    assert sorted(p.name for p in out.iterdir()) == [f"{stem}_x.json", f"{stem}_x.png"]
+    doc = json.loads((out / f"{stem}_x.json").read_text())
     assert [p["force_scale"] for p in doc["points"]] == [0.5]
     (out / "notes.txt").write_text("mine\n")
     res = CliRunner().invoke(damper, args + ["--out", str(out), "--direction", "y"])
     assert res.exit_code == 0, res.output
-    assert sorted(p.name for p in out.iterdir()) == ["damper_sizing_x.json", "damper_sizing_x.png",
-                                                    "damper_sizing_y.json", "damper_sizing_y.png", "notes.txt"]
+    assert sorted(p.name for p in out.iterdir()) == ["notes.txt", f"{stem}_x.json", f"{stem}_x.png",
+                                                    f"{stem}_y.json", f"{stem}_y.png"]
+    assert (out / "notes.txt").read_text() == "mine\n"
     res = CliRunner().invoke(damper, args + ["--out", str(tmp_path / "no" / "sizing")])
     assert res.exit_code == 2 and "does not exist" in res.output and res.output.count("\n") == 1

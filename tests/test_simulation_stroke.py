@@ -66,13 +66,14 @@ def spencer_reference(params, eta, t, x, v, cmd, t_end):
 
 @pytest.fixture(scope="module")
 def shared_test():
-    """The shared SD-1000 record, read once for this module's tests."""
+    """The shared SD-1000 record, read once for this module's tests (one xdist group)."""
     from platform_suspension.identification import load_damper_test
 
     return load_damper_test(SHARED_RECORD)
 
 
 @needs_record
+@pytest.mark.xdist_group("sd1000-stroke")
 def test_published_set_predicts_shared_record_like_an_independent_integration(shared_test):
     test = shared_test
     r = damper_force_response("spencer_1997_sd1000", test.displacement, test.velocity, test.command, test.fs)
@@ -94,6 +95,7 @@ def test_published_set_predicts_shared_record_like_an_independent_integration(sh
 
 
 @needs_record
+@pytest.mark.xdist_group("sd1000-stroke")
 def test_command_filter_matters_on_the_shared_record(shared_test):
     test = shared_test
     with_filter = damper_force_response("spencer_1997_sd1000", test.displacement, test.velocity, test.command,
