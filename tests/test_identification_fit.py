@@ -8,13 +8,22 @@ import numpy as np
 import pytest
 
 from platform_suspension.errors import InputError
-from platform_suspension.identification import DamperTest, load_damper_test
+from platform_suspension.identification import DamperTest
 from platform_suspension.identification.fit import identified_set_text, identify_damper
 from platform_suspension.models import MRBoucWen, load_parameter_set
 from platform_suspension.models.parameter_sets import DamperParameterSet
 from platform_suspension.simulation.stroke import damper_force_response, normalised_rms_error
 
 SHARED_RECORD = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "sd1000_white_noise_test.csv"
+
+
+@pytest.fixture
+def shared_test(monkeypatch):
+    """The shared SD-1000 record, read once per process (test_identification_test_data)."""
+    monkeypatch.syspath_prepend(str(Path(__file__).parent))
+    from test_identification_test_data import shared_sd1000_test
+
+    return shared_sd1000_test()
 
 
 def synthetic_test(seed=3, fs=1000.0, duration=3.0, noise=0.05, set_name="spencer_1997_sd1000"):
@@ -167,12 +176,13 @@ def test_bad_settings_are_input_errors():
 
 @pytest.mark.slow
 @pytest.mark.skipif(not SHARED_RECORD.is_file(), reason=f"shared SD-1000 test record not found at {SHARED_RECORD}")
-def test_identification_on_the_shared_record_beats_the_published_set():
+@pytest.mark.xdist_group("sd1000-record")
+def test_identification_on_the_shared_record_beats_the_published_set(shared_test):
     # The record's first 15 % (3.7 s), trained on its first 60 % and validated on the rest, with one
     # generation of global search (which does not leave the start set here, nor does one of popsize
     # 4, maxiter 6) and 80 polishing evaluations: 0.175 / 0.178 against the published set's
     # 0.227 / 0.226 (the README's 0.173 / 0.178 are the default run's on the whole record).
-    test = load_damper_test(SHARED_RECORD).segment(0.0, 0.15)
+    test = shared_test.segment(0.0, 0.15)
     result = identify_damper(test, seed=0, popsize=2, maxiter=1, polish_evaluations=80)
     train, = result.error("training")
     valid, = result.error("validation")
