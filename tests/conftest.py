@@ -1,5 +1,7 @@
 """Shared fixtures."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -91,6 +93,20 @@ def reproduction(tmp_path_factory):
         main(["reproduce", "--json", str(path), "--quiet"])
     assert exit_info.value.code == 0
     return json.loads(path.read_text()), out.getvalue()
+
+
+#: The shared MR damper characterisation test (outside the package; tests that read it are skipped
+#: where it is not found).
+SHARED_SD1000_RECORD = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "sd1000_white_noise_test.csv"
+
+
+@pytest.fixture(scope="session")
+def shared_sd1000_test():
+    """The shared SD-1000 white-noise test, read once per process: the tests that take it only read
+    it, and share the xdist group "sd1000-record" so that one worker reads it."""
+    from platform_suspension.identification import load_damper_test
+
+    return load_damper_test(SHARED_SD1000_RECORD)
 
 
 @pytest.fixture(scope="session")

@@ -51,14 +51,6 @@ def _tests_on_path(monkeypatch):
     monkeypatch.syspath_prepend(str(Path(__file__).parent))
 
 
-@pytest.fixture
-def shared_test():
-    """The shared SD-1000 record, read once per process (test_identification_test_data)."""
-    from test_identification_test_data import shared_sd1000_test
-
-    return shared_sd1000_test()
-
-
 def test_a_flat_run_at_the_maximum_is_found_with_its_samples():
     fs = 100.0
     x = np.sin(2 * np.pi * 1.0 * np.arange(400) / fs)
@@ -77,9 +69,9 @@ def test_a_clean_sinusoidal_test_has_no_saturation(frequency):
 
 @pytest.mark.skipif(not SHARED_RECORD.is_file(), reason=f"shared SD-1000 test record not found at {SHARED_RECORD}")
 @pytest.mark.xdist_group("sd1000-record")
-def test_the_shared_white_noise_test_is_not_clipped(shared_test):
+def test_the_shared_white_noise_test_is_not_clipped(shared_sd1000_test):
     # Its force peaks at 1863 N and -1910 N, each reached once: no flat run at an extreme.
-    test = shared_test
+    test = shared_sd1000_test
     assert saturated_spans(test) == ()
 
 

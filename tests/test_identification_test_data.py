@@ -1,6 +1,5 @@
 """Reading damper characterisation tests (identification/test_data.py)."""
 
-from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
@@ -10,13 +9,6 @@ from platform_suspension.errors import InputError
 from platform_suspension.identification import load_damper_test
 
 SHARED_RECORD = Path(__file__).resolve().parents[1].parent / "shared" / "data" / "sd1000_white_noise_test.csv"
-
-
-@lru_cache(maxsize=None)
-def shared_sd1000_test():
-    """The shared SD-1000 record, read once per process: the tests that use it only read it, and
-    share the xdist group "sd1000-record" so that one worker reads it."""
-    return load_damper_test(SHARED_RECORD)
 
 
 def _write(tmp_path, text, name="test.csv"):
@@ -36,8 +28,8 @@ def _rows(n=50, fs=1000.0, f=5.0):
 
 @pytest.mark.skipif(not SHARED_RECORD.is_file(), reason=f"shared SD-1000 test record not found at {SHARED_RECORD}")
 @pytest.mark.xdist_group("sd1000-record")
-def test_reads_the_shared_sd1000_record():
-    test = shared_sd1000_test()
+def test_reads_the_shared_sd1000_record(shared_sd1000_test):
+    test = shared_sd1000_test
     assert test.fs == 3004.8
     assert test.n_samples == 74068
     assert test.duration_s == pytest.approx(24.65, abs=0.01)

@@ -64,19 +64,10 @@ def spencer_reference(params, eta, t, x, v, cmd, t_end):
     return c1 * ydot + P["k1"] * (x_k - P["x0"])
 
 
-@pytest.fixture
-def shared_test(monkeypatch):
-    """The shared SD-1000 record, read once per process (test_identification_test_data)."""
-    monkeypatch.syspath_prepend(str(Path(__file__).parent))
-    from test_identification_test_data import shared_sd1000_test
-
-    return shared_sd1000_test()
-
-
 @needs_record
 @pytest.mark.xdist_group("sd1000-record")
-def test_published_set_predicts_shared_record_like_an_independent_integration(shared_test):
-    test = shared_test
+def test_published_set_predicts_shared_record_like_an_independent_integration(shared_sd1000_test):
+    test = shared_sd1000_test
     r = damper_force_response("spencer_1997_sd1000", test.displacement, test.velocity, test.command, test.fs)
     full = r.normalised_rms_error(test.force)
     assert 0.22 < full < 0.26, full  # about 0.24, as published for this set and record
@@ -97,8 +88,8 @@ def test_published_set_predicts_shared_record_like_an_independent_integration(sh
 
 @needs_record
 @pytest.mark.xdist_group("sd1000-record")
-def test_command_filter_matters_on_the_shared_record(shared_test):
-    test = shared_test
+def test_command_filter_matters_on_the_shared_record(shared_sd1000_test):
+    test = shared_sd1000_test
     with_filter = damper_force_response("spencer_1997_sd1000", test.displacement, test.velocity, test.command,
                                         test.fs, substeps=2)
     without = damper_force_response("spencer_1997_sd1000", test.displacement, test.velocity, test.command,
