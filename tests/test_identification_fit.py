@@ -165,7 +165,6 @@ def test_bad_settings_are_input_errors():
         identify_damper([])
 
 
-@pytest.mark.slow
 @pytest.mark.skipif(not SHARED_RECORD.is_file(), reason=f"shared SD-1000 test record not found at {SHARED_RECORD}")
 @pytest.mark.xdist_group("sd1000-record")
 def test_identification_on_the_shared_record_beats_the_published_set(shared_sd1000_test):
