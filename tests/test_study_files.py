@@ -188,30 +188,62 @@ def test_a_command_interval_beyond_the_damper_sets_range_is_warned_of_once(small
     assert any(w.startswith("mr x: command interval [0, 9] V") for w in doc["warnings"])
 
 
-def test_a_missing_input_is_told_before_the_compiled_models_load():
+#: A fresh process imports the command line (and numpy, which every command loads and which
+#: loads no numba), then forks one child per command: each command runs in the state of a process
+#: that has just started, as if on its own, its standard output and error in files of its own.
+_FORKED_COMMANDS = """
+import os, sys
+import numpy
+from platform_suspension.cli import main
+assert 'numba' not in sys.modules
+folder, argvs = sys.argv[1], eval(sys.argv[2])
+for i, argv in enumerate(argvs):
+    sys.stdout.flush(); sys.stderr.flush()
+    pid = os.fork()
+    if pid == 0:
+        for fd, name in ((1, "out"), (2, "err")):
+            os.dup2(os.open(os.path.join(folder, f"{i}.{name}"), os.O_WRONLY | os.O_CREAT | os.O_TRUNC), fd)
+        status = 1
+        try:
+            main(argv)
+        except SystemExit as e:
+            print(e.code, 'numba' in sys.modules, 'platform_suspension.study.platforms.base' in sys.modules)
+            status = 0
+        finally:
+            sys.stdout.flush(); sys.stderr.flush()
+            os._exit(status)
+    _, wait_status = os.waitpid(pid, 0)
+    if os.waitstatus_to_exitcode(wait_status) != 0:
+        sys.exit(f"command {i} {argv!r} did not exit through SystemExit")
+"""
+
+
+def test_a_missing_input_is_told_before_the_compiled_models_load(tmp_path):
     """A missing study, record or platform file, a folder without records (and an unknown ISO 7096
     class) is named by a process that has imported neither numba nor the study's platform classes."""
     import subprocess
     import sys
 
-    for argv, fragment in (
-            (["study", "run", "nosuch.toml"], "nosuch.toml"),
-            (["reproduce", "--study", "nosuch.toml"], "nosuch.toml"),
-            (["pareto", "--suspension", "passive", "--study", "nosuch.toml"], "nosuch.toml"),
-            (["damper", "sizing", "--study", "nosuch.toml"], "nosuch.toml"),
-            (["operator", "nosuch.csv"], "nosuch.csv"),
-            (["simulate", "--suspension", "passive", "--param", "k=4000", "--param", "c=100", "--excitation",
-              "nosuch.csv"], "nosuch.csv"),
-            (["simulate", "--platform", "seat", "--excitation", "nosuch.csv"], "nosuch.csv"),
-            (["seat-test", "--classes", "EM10"], "EM10"),
-            (["damper", "predict", "spencer_1997_sd1000", "nosuch.csv", "--out", "p.csv"], "nosuch.csv"),
-            (["damper", "identify", "nosuch.csv", "--model", "bouc-wen", "--out", "s.toml"], "nosuch.csv"),
-            (["fleet", "evaluate", "nosuch_runs", "--suspension", "passive"], "nosuch_runs"),
-            (["fleet", "optimise", "nosuch_runs/*.csv", "--suspension", "passive", "--direction", "x"],
-             "nosuch_runs/*.csv")):
-        code = ("import sys\nfrom platform_suspension.cli import main\ntry:\n"
-                f"    main({argv!r})\nexcept SystemExit as e:\n"
-                "    print(e.code, 'numba' in sys.modules, 'platform_suspension.study.platforms.base' in sys.modules)")
-        out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-        assert out.stdout.split() == ["2", "False", "False"], argv
-        assert fragment in out.stderr and "Traceback" not in out.stderr and len(out.stderr.splitlines()) == 1
+    cases = (
+        (["study", "run", "nosuch.toml"], "nosuch.toml"),
+        (["reproduce", "--study", "nosuch.toml"], "nosuch.toml"),
+        (["pareto", "--suspension", "passive", "--study", "nosuch.toml"], "nosuch.toml"),
+        (["damper", "sizing", "--study", "nosuch.toml"], "nosuch.toml"),
+        (["operator", "nosuch.csv"], "nosuch.csv"),
+        (["simulate", "--suspension", "passive", "--param", "k=4000", "--param", "c=100", "--excitation",
+          "nosuch.csv"], "nosuch.csv"),
+        (["simulate", "--platform", "seat", "--excitation", "nosuch.csv"], "nosuch.csv"),
+        (["seat-test", "--classes", "EM10"], "EM10"),
+        (["damper", "predict", "spencer_1997_sd1000", "nosuch.csv", "--out", "p.csv"], "nosuch.csv"),
+        (["damper", "identify", "nosuch.csv", "--model", "bouc-wen", "--out", "s.toml"], "nosuch.csv"),
+        (["fleet", "evaluate", "nosuch_runs", "--suspension", "passive"], "nosuch_runs"),
+        (["fleet", "optimise", "nosuch_runs/*.csv", "--suspension", "passive", "--direction", "x"],
+         "nosuch_runs/*.csv"))
+    argvs = [argv for argv, _ in cases]
+    result = subprocess.run([sys.executable, "-c", _FORKED_COMMANDS, str(tmp_path), repr(argvs)],
+                            capture_output=True, text=True)
+    assert result.returncode == 0 and not result.stdout and not result.stderr, result.stderr
+    for i, (argv, fragment) in enumerate(cases):
+        out, err = ((tmp_path / f"{i}.{name}").read_text() for name in ("out", "err"))
+        assert out.split() == ["2", "False", "False"], argv
+        assert fragment in err and "Traceback" not in err and len(err.splitlines()) == 1, argv
