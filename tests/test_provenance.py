@@ -108,10 +108,17 @@ def test_simulate_and_evaluate_json_state_their_record(user_study, tmp_path, cap
         assert p["record"]["sha256"] == sha256(record) and p["record"]["fs"] == 200.0, name
 
 
-def test_a_users_study_names_its_files_for_the_study(user_study, tmp_path, capsys):
+def test_a_users_study_names_its_files_for_the_study(user_study, tmp_path, capsys, monkeypatch):
+    # The names are checked here; the figures themselves are drawn and checked by
+    # test_study_files.py::test_a_users_study_runs_end_to_end_and_borrows_no_paper_values.
+    from platform_suspension.report import figures
+
+    drawn_into = []
+    monkeypatch.setattr(figures, "study_figures", lambda result, folder: drawn_into.append(folder.name) or [])
     out_dir = tmp_path / "out"
     code, _, err = run(["study", "run", str(user_study()), "--out", str(out_dir), "--quiet"], capsys)
     assert code == 0, err
+    assert drawn_into == ["tram_seat_figures"]
     names = sorted(p.name for p in out_dir.iterdir() if not p.name.startswith("."))
     assert names == ["tram_seat.csv", "tram_seat.json", "tram_seat_figures"], names
     assert json.loads((out_dir / "tram_seat.json").read_text())["variant"] == "tram-seat"
