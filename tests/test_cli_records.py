@@ -48,7 +48,7 @@ def test_evaluate_headerless_without_columns_names_the_options(tram_file, capsys
     assert "--columns x,y,z" in err and "--fs" in err
 
 
-def test_evaluate_out_dir_writes_json_and_pictures(tram_file, tmp_path, capsys):
+def test_evaluate_out_dir_writes_json_and_pictures(tram_file, tmp_path, capsys, monkeypatch):
     path, _ = tram_file
     out_dir = tmp_path / "run"
     argv = ["evaluate", str(path), "--columns", "x y z", "--fs", "500", "--out", str(out_dir)]
@@ -57,8 +57,17 @@ def test_evaluate_out_dir_writes_json_and_pictures(tram_file, tmp_path, capsys):
     assert json.loads((out_dir / "evaluation.json").read_text())["fs"] == 500.0
     for name in ("psd.png", "running_rms.png"):
         assert (out_dir / name).read_bytes()[:8] == PNG
-    code, _, err = _run(argv, capsys)  # a second run replaces the first
+    # A second run replaces the first: its pictures (here stand-ins, the real ones are checked
+    # above) are what the folder then holds.
+    from platform_suspension.report import figures
+
+    monkeypatch.setattr(figures, "save_figure", lambda fig, target: target.write_bytes(b"second run"))
+    code, _, err = _run(argv, capsys)
     assert code == 0, err
+    for name in ("psd.png", "running_rms.png"):
+        assert (out_dir / name).read_bytes() == b"second run"
+    assert json.loads((out_dir / "evaluation.json").read_text())["fs"] == 500.0
+    monkeypatch.undo()
     theirs = tmp_path / "theirs"
     theirs.mkdir()
     (theirs / "notes.txt").write_text("keep me")
