@@ -46,12 +46,16 @@ axis = "{axis}"
 travel = {{ platform = 1.0, {axis} = -1.0 }}
 """
 
+#: The studies' window on the tram record: 10-60 s, the first curve (y), the braking before the
+#: first stop and the start after it (x).
+START_S, DURATION_S = 10.0, 50.0
+
 STUDY = """
 [study]
 name = "tram-platform"
 platform = "two-unit"
 weight = {weight}
-integration_time_s = 100.0
+integration_time_s = 50.0
 window_start_s = 10.0
 
 [excitation]
@@ -81,8 +85,9 @@ k = [1000.0, 8000.0]
 c = [100.0, 3000.0]
 
 [optimiser]
-population_size = 8
-max_generations = 40
+population_size = {population}
+max_generations = {generations}
+polish = {polish}
 """
 
 MASS = {"x": 300.0, "y": 250.0}
@@ -108,9 +113,10 @@ def _run(argv, capsys):
     return exc.value.code, " ".join(captured.out.split()), captured.err
 
 
-def _study(folder, name, *, weight=0.9, stroke=0.1, highpass=None):
+def _study(folder, name, *, weight=0.9, stroke=0.1, highpass=None, population=8, generations=40, polish=True):
     line = "" if stroke is None else f"stroke_m = {stroke}"
-    text = STUDY.format(weight=weight, stroke_x=line, stroke_y=line,
+    text = STUDY.format(weight=weight, stroke_x=line, stroke_y=line, population=population, generations=generations,
+                        polish=str(polish).lower(),
                         highpass="" if highpass is None else f"highpass_hz = {highpass}")
     path = folder / name
     path.write_text(text)
@@ -266,7 +272,7 @@ def test_the_optimum_respects_the_stroke_and_the_unfiltered_record_confirms_it(s
         assert case.stroke_m == 0.1 and case.within_stroke
         assert case.peak_relative_displacement_m <= 0.05
         k, c = case.parameters["k"], case.parameters["c"]
-        other = simulate_structure(_unit(tram_dir, case.direction, k, c), tram, 100.0, start_s=10.0,
+        other = simulate_structure(_unit(tram_dir, case.direction, k, c), tram, DURATION_S, start_s=START_S,
                                    highpass_hz=0.0)
         assert weighted_rms(other.output_acceleration[0], FS, "Wd") == pytest.approx(
             case.weighted_rms_acceleration_m_s2, rel=1e-3)
@@ -308,7 +314,7 @@ def test_no_feasible_design_says_so_in_one_line(tram_dir):
     grid_k, grid_c = np.meshgrid(np.linspace(1000.0, 8000.0, 8), np.linspace(100.0, 3000.0, 8))
     tram = result.record
     batch = simulate_batch(Passive(750.0, 300.0), {"k": grid_k.ravel() * 3 / 4, "c": grid_c.ravel()}, 300.0,
-                           tram.axis("x"), 100.0, start=10.0)
+                           tram.axis("x"), DURATION_S, start=START_S)
     assert x.peak_relative_displacement_m <= 1.001 * batch.peak_relative_displacement.min()
     assert not x.within_stroke
 
@@ -326,7 +332,7 @@ SEAT_STUDY = """
 name = "my-seat"
 platform = "seat"
 weight = 0.9
-integration_time_s = 20.0
+integration_time_s = 10.0
 window_start_s = 5.0
 
 [excitation]
@@ -362,7 +368,7 @@ def test_a_platform_file_study_holds_its_stroke(tmp_path):
     assert case.stroke_m == stroke and case.peak_relative_displacement_m <= 0.5 * stroke
     # The reported peak is the output's travel of the optimum, simulated again.
     structure = held.study.platform.structure_of(held.study.cases[0], dict(case.parameters))
-    run = simulate_structure(structure, held.record, 20.0, start_s=5.0)
+    run = simulate_structure(structure, held.record, 10.0, start_s=5.0)
     assert run.metrics().outputs["seat"].peak_travel_m == pytest.approx(case.peak_relative_displacement_m, rel=1e-9)
     assert held.to_dict()["cases"][0]["stroke_m"] == stroke
 
@@ -392,8 +398,10 @@ def test_fleet_optimise_holds_the_stroke_on_every_record(tram_dir):
 
     write_tram(tram_dir / "tram_b.txt", 120.0, seed=7)
     files = [tram_dir / "tram.txt", tram_dir / "tram_b.txt"]
-    study = load_study(_study(tram_dir, "fleet.toml"))
-    best = optimise_fleet(files, "passive", "x", study=study, fs=FS, columns="x,y,z", aggregate_by="mean")
+    # The stroke holds whatever the search found: a small one, without polish.
+    study = load_study(_study(tram_dir, "fleet.toml", population=5, generations=4, polish=False))
+    best = optimise_fleet(files, "passive", "x", study=study, fs=FS, columns="x,y,z", aggregate_by="mean",
+                          start_s=START_S, duration_s=DURATION_S)
     assert best.optimization.feasible and best.stroke_m == 0.1
     # Every record's own simulation of the design keeps within half the stroke.
     for path in files:
@@ -407,7 +415,8 @@ def test_fleet_optimise_holds_the_stroke_on_every_record(tram_dir):
 
 
 def test_a_study_under_a_high_pass_flags_each_soft_case(tram_dir, stroke_study):
-    result = run_study(_study(tram_dir, "tram_hp.toml", highpass=1.0))
+    # The warnings follow each case's optimum, whatever the search found: a small one, without polish.
+    result = run_study(_study(tram_dir, "tram_hp.toml", highpass=1.0, population=5, generations=3, polish=False))
     assert result.record.highpass_hz == 1.0
     for case in result.cases:
         f_n = math.sqrt(3 * case.parameters["k"] / MASS[case.direction]) / (2 * math.pi)
