@@ -19,11 +19,11 @@ pytestmark = pytest.mark.xdist_group("study-sizing")
 
 @pytest.fixture(scope="module")
 def x_sizing():
-    # Three sizes: the calibrated damper, one twice its size, the full-size SD-1000; one delay. Eight
-    # generations, not the default 20: the improvements agree with the default's to 1e-4 points
-    # (27.11, 35.13, -44.32 %; delayed 13.98 %).
+    # Three sizes: the calibrated damper, one twice its size, the full-size SD-1000; one delay. Two
+    # generations, not the default 20: the polish that follows the search finds the same optima, the
+    # improvements agree with the default's to 1e-3 points (27.11, 35.13, -44.32 %; delayed 13.98 %).
     return damper_sizing("x", force_scales=(CALIBRATED_X, 2 * CALIBRATED_X, 1.0), off_state_factors=None,
-                         delays_s=(0.02,), max_generations=8)
+                         delays_s=(0.02,), max_generations=2)
 
 
 def test_full_size_sd1000_is_worse_than_passive(x_sizing):
@@ -60,7 +60,7 @@ def test_bad_sizing_inputs():
 
 def test_sizing_command_writes_json_and_figure(tmp_path):
     res = CliRunner().invoke(damper, ["sizing", "--direction", "y", "--out", str(tmp_path), "--scales", "0.3,1",
-                                      "--off-state", "0.5", "--delays-ms", "none", "--generations", "5"])
+                                      "--off-state", "0.5", "--delays-ms", "none", "--generations", "1"])
     assert res.exit_code == 0, res.output
     doc = json.loads((tmp_path / "damper_sizing_y.json").read_text())
     assert [p["force_scale"] for p in doc["points"]] == [0.3, 1.0]
@@ -108,12 +108,12 @@ def _user_study(folder, *, mass=140.0, springs=3, c=(100.0, 3000.0)):
     return path
 
 
-def _size(study, out, scales, figure=True):
+def _size(study, out, scales, figure=True, generations=3):
     """Sizing of `study` into the folder `out` (its figure and JSON), or, without the figure, into
     the JSON file `out`."""
     where = ["--out", str(out)] if figure else ["--json", str(out)]
     res = CliRunner().invoke(damper, ["sizing", "--study", str(study), "--scales", ",".join(map(str, scales)),
-                                      "--off-state", "none", "--delays-ms", "none", "--generations", "3", *where])
+                                      "--off-state", "none", "--delays-ms", "none", "--generations", str(generations), *where])
     assert res.exit_code == 0, res.output
     return res, json.loads((out / "loader-seat_damper_sizing_x.json" if figure else out).read_text())
 
@@ -144,9 +144,10 @@ def test_twice_the_mass_on_twice_the_springs_and_damper_sizes_the_same(tmp_path)
     base = _user_study(tmp_path / "a")
     twice = _user_study(tmp_path / "b", mass=280.0, springs=6, c=(200.0, 6000.0))
     heavy = _user_study(tmp_path / "c", mass=280.0)
-    _, a = _size(base, tmp_path / "a.json", (0.03, 0.1), figure=False)
-    _, b = _size(twice, tmp_path / "b.json", (0.06, 0.2), figure=False)
-    _, c = _size(heavy, tmp_path / "c.json", (0.03, 0.1), figure=False)
+    # The identity holds for any search budget (the same search on the same motions): one generation.
+    _, a = _size(base, tmp_path / "a.json", (0.03, 0.1), figure=False, generations=1)
+    _, b = _size(twice, tmp_path / "b.json", (0.06, 0.2), figure=False, generations=1)
+    _, c = _size(heavy, tmp_path / "c.json", (0.03, 0.1), figure=False, generations=1)
     assert b["passive"]["weighted_rms_acceleration_m_s2"] == pytest.approx(
         a["passive"]["weighted_rms_acceleration_m_s2"], rel=1e-9)
     assert b["passive"]["k"] == pytest.approx(a["passive"]["k"], rel=1e-9)
