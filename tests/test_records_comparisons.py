@@ -135,8 +135,9 @@ def test_a_users_study_on_a_headerless_record_flags_mr_worse_than_passive(header
 def test_window_and_intervals_on_the_command_line(headerless, tmp_path, capsys):
     study = _study(tmp_path, headerless.name)
     out_json = tmp_path / "r.json"
+    # --units applies to the record file: allowed.
     code, out, err = run(["study", "run", str(study), "--json", str(out_json), "--quiet", "--start", "10",
-                          "--duration", "5"], capsys)
+                          "--duration", "5", "--units", "g"], capsys)
     assert code == 0, err
     doc = json.loads(out_json.read_text())
     assert (doc["excitation"]["window_start_s"], doc["excitation"]["window_duration_s"]) == (10, 5)
@@ -147,11 +148,8 @@ def test_window_and_intervals_on_the_command_line(headerless, tmp_path, capsys):
                            (["--interval", "passive.command=1:2"], "no design variable 'command'"),
                            (["--interval", "passive.k=0:2"], "lower bound must be > 0"),
                            (["--highpass", "-1"], "--highpass"),
-                           (["--start", "100"], "past the end"),
-                           (["--units", "g"], None)):
+                           (["--start", "100"], "past the end")):
         code, out, err = run(["study", "run", str(study), "--quiet", *argv], capsys)
-        if fragment is None:
-            continue  # --units applies to the record file: allowed
         assert code == 2 and fragment in err and len(err.strip().splitlines()) == 1, (argv, err)
         assert "optimised" not in out
 
@@ -188,12 +186,12 @@ def test_reproduce_on_a_record_file_takes_its_default_window_and_no_paper_values
 
     out_json = tmp_path / "r.json"
     code, out, err = run(["reproduce", "--excitation", str(headerless), "--columns", "x,y,z", "--fs", "500",
-                          "--duration", "3", "--interval", "skyhook.c_sky=200:9000", "--json", str(out_json),
+                          "--duration", "1", "--interval", "skyhook.c_sky=200:9000", "--json", str(out_json),
                           "--quiet"], capsys)
     assert code == 0, err
     doc = json.loads(out_json.read_text())
     start, _ = default_window(load(headerless, fs=500.0, columns="x,y,z"))
-    assert doc["excitation"]["window_start_s"] == start == 4.0 and doc["excitation"]["window_duration_s"] == 3
+    assert doc["excitation"]["window_start_s"] == start == 4.0 and doc["excitation"]["window_duration_s"] == 1
     assert "paper" not in doc and all("paper" not in c for c in doc["cases"])
     assert "paper" not in out and "(0.3063" not in out
     sky = [c for c in doc["cases"] if c["suspension"] == "skyhook"]
@@ -206,9 +204,11 @@ def test_paper_values_only_for_the_packaged_study_as_packaged():
 
     quick = dataclasses.replace(load_study("two-unit"), termination=Termination(max_generations=1))
     quick = dataclasses.replace(quick, cases=quick.cases[:2])
-    assert run_study(quick).paper is not None
-    for changed in (quick.with_overrides(highpass_hz=0.8), quick.with_overrides(window_start_s=20.0),
-                    quick.with_overrides(intervals={("passive", "k"): (2000.0, 8000.0)})):
+    # Runs of 2 s (set on the definition, not given as an override).
+    short = dataclasses.replace(quick, integration_time_s=2.0)
+    assert run_study(short).paper is not None
+    for changed in (short.with_overrides(highpass_hz=0.8), short.with_overrides(window_start_s=20.0),
+                    short.with_overrides(intervals={("passive", "k"): (2000.0, 8000.0)})):
         assert changed.overrides
         assert run_study(changed).paper is None
     # The study's own values given again are no overrides (the cut-off is kept as given, so that it
