@@ -188,33 +188,31 @@ def test_a_command_interval_beyond_the_damper_sets_range_is_warned_of_once(small
     assert any(w.startswith("mr x: command interval [0, 9] V") for w in doc["warnings"])
 
 
-#: A fresh process imports the command line (and numpy, which every command loads and which
-#: loads no numba), then forks one child per command: each command runs in the state of a process
-#: that has just started, as if on its own, its standard output and error in files of its own.
+#: A fresh process imports the command line (and numpy: most commands load it, and it loads no
+#: numba), then forks one child per command: each command runs in the state of a process that has
+#: just started, as if on its own, with its standard output and error in files of its own.
 _FORKED_COMMANDS = """
-import os, sys
+import json, os, sys, traceback
 import numpy
 from platform_suspension.cli import main
 assert 'numba' not in sys.modules
-folder, argvs = sys.argv[1], eval(sys.argv[2])
+folder, argvs = sys.argv[1], json.loads(sys.argv[2])
 for i, argv in enumerate(argvs):
     sys.stdout.flush(); sys.stderr.flush()
     pid = os.fork()
     if pid == 0:
         for fd, name in ((1, "out"), (2, "err")):
             os.dup2(os.open(os.path.join(folder, f"{i}.{name}"), os.O_WRONLY | os.O_CREAT | os.O_TRUNC), fd)
-        status = 1
         try:
             main(argv)
         except SystemExit as e:
             print(e.code, 'numba' in sys.modules, 'platform_suspension.study.platforms.base' in sys.modules)
-            status = 0
+        except BaseException:
+            traceback.print_exc()
         finally:
             sys.stdout.flush(); sys.stderr.flush()
-            os._exit(status)
-    _, wait_status = os.waitpid(pid, 0)
-    if os.waitstatus_to_exitcode(wait_status) != 0:
-        sys.exit(f"command {i} {argv!r} did not exit through SystemExit")
+            os._exit(0)
+    os.waitpid(pid, 0)
 """
 
 
@@ -240,10 +238,10 @@ def test_a_missing_input_is_told_before_the_compiled_models_load(tmp_path):
         (["fleet", "optimise", "nosuch_runs/*.csv", "--suspension", "passive", "--direction", "x"],
          "nosuch_runs/*.csv"))
     argvs = [argv for argv, _ in cases]
-    result = subprocess.run([sys.executable, "-c", _FORKED_COMMANDS, str(tmp_path), repr(argvs)],
-                            capture_output=True, text=True)
+    result = subprocess.run([sys.executable, "-c", _FORKED_COMMANDS, str(tmp_path), json.dumps(argvs)],
+                            capture_output=True, text=True, timeout=300)
     assert result.returncode == 0 and not result.stdout and not result.stderr, result.stderr
     for i, (argv, fragment) in enumerate(cases):
         out, err = ((tmp_path / f"{i}.{name}").read_text() for name in ("out", "err"))
-        assert out.split() == ["2", "False", "False"], argv
+        assert out.split() == ["2", "False", "False"], (argv, err)
         assert fragment in err and "Traceback" not in err and len(err.splitlines()) == 1, argv
