@@ -147,7 +147,7 @@ def test_twice_the_mass_on_twice_the_springs_and_damper_sizes_the_same(tmp_path)
     # The identity holds for any search budget (the same search on the same motions): one generation.
     _, a = _size(base, tmp_path / "a.json", (0.03, 0.1), figure=False, generations=1)
     _, b = _size(twice, tmp_path / "b.json", (0.06, 0.2), figure=False, generations=1)
-    _, c = _size(heavy, tmp_path / "c.json", (0.03, 0.1), figure=False, generations=1)
+    _, c = _size(heavy, tmp_path / "c.json", (0.03,), figure=False, generations=1)  # only its passive is compared
     assert b["passive"]["weighted_rms_acceleration_m_s2"] == pytest.approx(
         a["passive"]["weighted_rms_acceleration_m_s2"], rel=1e-9)
     assert b["passive"]["k"] == pytest.approx(a["passive"]["k"], rel=1e-9)

@@ -4,6 +4,7 @@ warnings, and strokes as constraints (study, optimiser, Pareto front, fleet)."""
 
 import json
 import math
+import re
 
 import numpy as np
 import pytest
@@ -113,11 +114,14 @@ def _run(argv, capsys):
     return exc.value.code, " ".join(captured.out.split()), captured.err
 
 
-def _study(folder, name, *, weight=0.9, stroke=0.1, highpass=None, population=8, generations=40, polish=True):
+def _study(folder, name, *, weight=0.9, stroke=0.1, highpass=None, population=8, generations=40, polish=True,
+           directions="xy"):
     line = "" if stroke is None else f"stroke_m = {stroke}"
     text = STUDY.format(weight=weight, stroke_x=line, stroke_y=line, population=population, generations=generations,
                         polish=str(polish).lower(),
                         highpass="" if highpass is None else f"highpass_hz = {highpass}")
+    for axis in set("xy") - set(directions):
+        text = re.sub(rf"^\[(directions|suspensions\.passive)\.{axis}\]\n(?:(?!\[).*\n)*", "", text, flags=re.M)
     path = folder / name
     path.write_text(text)
     return path
@@ -294,7 +298,7 @@ def test_the_optimum_respects_the_stroke_and_the_unfiltered_record_confirms_it(s
 
 
 def test_the_stroke_decides_where_the_free_optimum_would_not_hold_it(stroke_study, tram_dir):
-    free = run_study(_study(tram_dir, "tram_free.toml", stroke=None))
+    free = run_study(_study(tram_dir, "tram_free.toml", stroke=None, directions="x"))
     free_x = next(c for c in free.cases if c.direction == "x")
     held_x = next(c for c in stroke_study.cases if c.direction == "x")
     assert free_x.peak_relative_displacement_m > 0.05  # the constraint is active in x
