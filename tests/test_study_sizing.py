@@ -113,7 +113,8 @@ def _size(study, out, scales, figure=True, generations=3):
     the JSON file `out`."""
     where = ["--out", str(out)] if figure else ["--json", str(out)]
     res = CliRunner().invoke(damper, ["sizing", "--study", str(study), "--scales", ",".join(map(str, scales)),
-                                      "--off-state", "none", "--delays-ms", "none", "--generations", str(generations), *where])
+                                      "--off-state", "none", "--delays-ms", "none", "--generations", str(generations),
+                                      *where])
     assert res.exit_code == 0, res.output
     return res, json.loads((out / "loader-seat_damper_sizing_x.json" if figure else out).read_text())
 

@@ -402,7 +402,8 @@ def test_fleet_optimise_holds_the_stroke_on_every_record(tram_dir):
 
     write_tram(tram_dir / "tram_b.txt", 120.0, seed=7)
     files = [tram_dir / "tram.txt", tram_dir / "tram_b.txt"]
-    # The stroke holds whatever the search found: a small one, without polish.
+    # A small search without polish: the stroke holds for whichever design it finds (without the
+    # stroke, this search finds designs that travel more than half of it).
     study = load_study(_study(tram_dir, "fleet.toml", population=5, generations=4, polish=False))
     best = optimise_fleet(files, "passive", "x", study=study, fs=FS, columns="x,y,z", aggregate_by="mean",
                           start_s=START_S, duration_s=DURATION_S)
