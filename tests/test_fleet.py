@@ -14,12 +14,23 @@ from platform_suspension.simulation import simulate_batch
 from platform_suspension.study.fleet import ROW_KEYS, aggregate, evaluate_fleet, optimise_fleet, record_files
 
 
-def _arrays(seed, fs=200.0, duration_s=30.0):
+def _arrays(seed, fs=200.0, duration_s=16.0):
     rng = np.random.default_rng(seed)
     n = int(duration_s * fs)
     t = np.arange(n) / fs
     line = np.sin(2 * np.pi * 2.4 * t + rng.uniform(0, 6))
     return fs, {"x": 0.3 * line + rng.normal(0, 0.4, n), "y": 0.2 * line + rng.normal(0, 0.3, n)}
+
+
+def _short_study(generations, polish=True):
+    """The packaged study with its search stopped after `generations` generations, polished or not."""
+    from dataclasses import replace
+
+    from platform_suspension.study import load_study
+
+    packaged = load_study()
+    return replace(packaged, termination=replace(packaged.termination, max_generations=generations),
+                   algorithm=replace(packaged.algorithm, polish=polish))
 
 
 @pytest.fixture(scope="module")
@@ -103,8 +114,8 @@ def test_aggregates():
 
 
 def test_optimise_fleet_one_design_for_all(fleet_dir):
-    opt = optimise_fleet(str(fleet_dir / "run*.csv"), "passive", "x", aggregate_by="max",
-                         intervals={"c": (400.0, 2000.0)}, seed=1)
+    opt = optimise_fleet(str(fleet_dir / "run*.csv"), "passive", "x", study=_short_study(2, polish=False),
+                         aggregate_by="max", intervals={"c": (400.0, 2000.0)}, duration_s=4.0, seed=1)
     d = opt.to_dict()
     assert set(d) >= {"parameters", "intervals", "window_start_s", "window_duration_s", "aggregate", "rows"}
     assert d["intervals"] == {"k": [3000.0, 6000.0], "c": [400.0, 2000.0]}
@@ -137,13 +148,14 @@ def test_fleet_evaluate_command(fleet_dir, headerless_dir, tmp_path, capsys):
     assert len(json.loads((tmp_path / "h.json").read_text())["rows"]) == 2
 
 
-def test_fleet_optimise_command(fleet_dir, tmp_path):
+def test_fleet_optimise_command(fleet_dir, small_study, tmp_path):
     with pytest.raises(SystemExit) as exc:
         main(["fleet", "optimise", str(fleet_dir / "run*.csv"), "--suspension", "passive", "--direction", "y",
-              "--aggregate", "p95", "--duration", "10", "--json", str(tmp_path / "o.json")])
+              "--study", str(small_study("two-unit")), "--aggregate", "p95", "--duration", "5",
+              "--json", str(tmp_path / "o.json")])
     assert exc.value.code == 0
     d = json.loads((tmp_path / "o.json").read_text())
-    assert d["aggregate"] == "p95" and d["window_duration_s"] == 10.0 and len(d["rows"]) == 3
+    assert d["aggregate"] == "p95" and d["window_duration_s"] == 5.0 and len(d["rows"]) == 3
 
 
 def test_unknown_scheduler_is_one_line(fleet_dir, capsys):
@@ -175,15 +187,14 @@ def test_dask_cluster_gives_bit_identical_rows(fleet_dir):
 
     files = sorted(fleet_dir.glob("run*.csv"))
     # Bit-identity needs the same few generations on both sides (each a full scheduled evaluation
-    # of the population over the fleet), not a converged optimum.
-    packaged = load_study()
-    short = replace(packaged, termination=replace(packaged.termination, max_generations=4))
+    # of the population over the fleet, split into blocks over the workers), not a converged optimum.
+    short = _short_study(2)
     local_ev = evaluate_fleet(files, "mr", {"k": 3500.0, "command": 1.0}, directions=("x", "y"))
-    local_opt = optimise_fleet(files, "passive", "x", study=short, duration_s=8.0, seed=2)
+    local_opt = optimise_fleet(files, "passive", "x", study=short, duration_s=4.0, seed=2)
     with DaskScheduler(n_workers=2) as dask:
         assert dask.n_workers == 2
         dask_ev = evaluate_fleet(files, "mr", {"k": 3500.0, "command": 1.0}, directions=("x", "y"), scheduler=dask)
-        dask_opt = optimise_fleet(files, "passive", "x", study=short, duration_s=8.0, seed=2, scheduler=dask)
+        dask_opt = optimise_fleet(files, "passive", "x", study=short, duration_s=4.0, seed=2, scheduler=dask)
         # A front's batches split into blocks over the workers: the same numbers.
         study = replace(load_study(), integration_time_s=4.0)
         rec = excitation.load(files[0])
@@ -204,22 +215,28 @@ def test_a_fleet_optimum_over_a_command_interval_beyond_the_sets_range_warns_onc
 
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
-        optimise_fleet(str(fleet_dir / "run*.csv"), "mr", "x", intervals={"command": (0.0, 3.0)}, duration_s=4.0,
-                       seed=1)
+        # A few generations evaluate candidates beyond the range; each would warn again if it could.
+        optimise_fleet(str(fleet_dir / "run*.csv"), "mr", "x", study=_short_study(2, polish=False),
+                       intervals={"command": (0.0, 3.0)}, duration_s=4.0, seed=1)
     texts = [str(w.message) for w in caught if issubclass(w.category, CommandRangeWarning)]
     assert texts == [texts[0]] and texts[0].startswith(
         "mr x: command interval [0, 3] V reaches 0.75 V (33.3 %) above the range 0-2.25 V"), texts
 
 
-def test_a_fleet_optimum_on_its_bounds_is_flagged_and_drawn(fleet_dir, tmp_path, capsys):
+def test_a_fleet_optimum_on_its_bounds_is_flagged_and_drawn(fleet_dir, small_study, tmp_path, capsys):
     # Damping confined above the optimum the full interval finds: the optimum must sit on its lower bound.
-    free = optimise_fleet(str(fleet_dir / "run*.csv"), "passive", "x", duration_s=8.0, seed=1)
+    # A small search (the study file's population and generations, then the polish) finds both.
+    from platform_suspension.study import load_study
+
+    study = small_study("two-unit")
+    free = optimise_fleet(str(fleet_dir / "run*.csv"), "passive", "x", study=load_study(study), duration_s=8.0, seed=1)
     c_free = free.parameters["c"]
     assert "c" not in free.at_bound
     low, high = 2.0 * c_free, 4.0 * c_free
     with pytest.raises(SystemExit) as exc:
         main(["fleet", "optimise", str(fleet_dir / "run*.csv"), "--suspension", "passive", "--direction", "x",
-              "--duration", "8", "--seed", "1", "--interval", f"c={low}:{high}", "--out", str(tmp_path / "o")])
+              "--study", str(study), "--duration", "8", "--seed", "1", "--interval", f"c={low}:{high}",
+              "--out", str(tmp_path / "o")])
     assert exc.value.code == 0
     out = capsys.readouterr().out.replace("\n", " ")
     d = json.loads((tmp_path / "o" / "fleet_optimum.json").read_text())
