@@ -41,19 +41,23 @@ def non_dominated(F) -> np.ndarray:
     """
     F = np.atleast_2d(np.asarray(F, dtype=float))
     order = np.lexsort(F.T[::-1])
-    keep: list[int] = []
-    for i in order:
-        f = F[i]
-        if keep:
-            K = F[keep]
-            if np.any(np.all(K <= f, axis=1) & np.any(K < f, axis=1)) or np.any(np.all(K == f, axis=1)):
-                continue
-        keep.append(int(i))
-    keep_arr = np.array(keep, dtype=int)
-    # A row kept early can be dominated by a later one only if it ties on the first objective.
-    K = F[keep_arr]
-    dominated = np.array([np.any(np.all(K <= K[j], axis=1) & np.any(K < K[j], axis=1)) for j in range(len(K))])
-    return keep_arr[~dominated]
+    S = F[order]
+    keep = np.zeros(S.shape[0], dtype=bool)
+    kept = S[:0]
+    # In the sorted order, a block of rows at a time: a row goes if a row kept before it is no
+    # worse in every objective (it dominates or repeats it), or if a row of its own block
+    # dominates it or repeats it earlier.
+    for a in range(0, S.shape[0], 64):
+        B = S[a:a + 64]
+        rows = np.flatnonzero(~np.any(np.all(kept[None, :, :] <= B[:, None, :], axis=2), axis=1))
+        R = B[rows]
+        no_worse = np.all(R[None, :, :] <= R[:, None, :], axis=2)
+        better = np.any(R[None, :, :] < R[:, None, :], axis=2)
+        earlier = np.arange(R.shape[0])[None, :] < np.arange(R.shape[0])[:, None]
+        rows = rows[~np.any(no_worse & (better | earlier), axis=1)]
+        keep[a + rows] = True
+        kept = np.vstack([kept, B[rows]])
+    return order[keep]
 
 
 def hypervolume(F, reference) -> float:
