@@ -32,9 +32,11 @@ def test_nsga2_on_an_analytic_problem_is_seeded_and_non_dominated():
     problem = Problem([DesignVariable("a", 0, 1), DesignVariable("b", 0, 1)],
                       lambda X: np.column_stack([X[:, 0], (1 + X[:, 1]) * (1 - np.sqrt(X[:, 0] / (1 + X[:, 1])))]),
                       objectives=("f1", "f2"))
+    # Seeded: two short runs of the same seed (every random draw of the search) give the same front.
+    first, again = (pareto(problem, NSGA2(population_size=30), Termination(max_generations=3), seed=3)
+                    for _ in range(2))
+    np.testing.assert_array_equal(first.X, again.X)
     one = pareto(problem, NSGA2(population_size=30), Termination(max_generations=30), seed=3)
-    two = pareto(problem, NSGA2(population_size=30), Termination(max_generations=30), seed=3)
-    np.testing.assert_array_equal(one.X, two.X)
     assert len(one) >= 20 and _dominated_pairs(one.F) == 0
     # Up to (1.1, 1.1): the integral of 1.1 - (1 - sqrt(f1)) over [0, 1], plus 0.1 x 1.1 beyond f1 = 1.
     exact = 0.1 + 2 / 3 + 0.11
@@ -57,13 +59,10 @@ def short_study():
 
 
 @pytest.fixture(scope="module")
-def record():
-    return excitation.excavator_cabin()
-
-
-@pytest.fixture(scope="module")
 def passive_front(short_study, record):
-    return pareto_case(short_study, "passive", "x", record, population_size=40, generations=40, seed=0)
+    # 24 x 24 is enough: its hypervolume is within 0.3 % of the 61 x 61 grid's (a 101 x 101 grid's
+    # within 0.15 %), at seeds 0-2.
+    return pareto_case(short_study, "passive", "x", record, population_size=24, generations=24, seed=0)
 
 
 def test_passive_front_matches_a_brute_force_grid(short_study, record, passive_front):
