@@ -22,12 +22,11 @@ C = np.array([[800.0 + 1500.0, -1500.0], [-1500.0, 1500.0]])
 
 
 def _seat_transmissibility(f):
-    w = 2 * np.pi * np.asarray(f, dtype=float)
-    out = np.empty(w.size, dtype=complex)
-    for i, wi in enumerate(w):
-        r = np.linalg.solve(K + 1j * wi * C - wi * wi * M, -M @ np.ones(2))
-        out[i] = 1.0 - wi * wi * r[1]
-    return out
+    """Occupant over floor acceleration: (K + i w C - w^2 M) r = -M 1 at each frequency (one batched solve)."""
+    w = 2 * np.pi * np.asarray(f, dtype=float).reshape(-1, 1, 1)
+    rhs = np.broadcast_to(-M @ np.ones((2, 1)), (w.shape[0], 2, 1))
+    r = np.linalg.solve(K + 1j * w * C - w * w * M, rhs)
+    return 1.0 - w[:, 0, 0] ** 2 * r[:, 1, 0]
 
 
 def _run(argv, capsys):
@@ -45,13 +44,14 @@ def test_seat_test_seat_values_match_the_spectral_integral(tmp_path, capsys):
     assert code == 0, err
     doc = json.loads(path.read_text())
     f = np.linspace(0.05, 60.0, 20000)
+    h = np.abs(_seat_transmissibility(f))
     for name in ("EM6", "EM8"):
         g = iso7096_target_psd(name, f)
         wk2 = np.abs(weighting_response("Wk", f)) ** 2
-        expected = math.sqrt(np.trapezoid(np.abs(_seat_transmissibility(f)) ** 2 * wk2 * g, f) / np.trapezoid(wk2 * g, f))
+        expected = math.sqrt(np.trapezoid(h ** 2 * wk2 * g, f) / np.trapezoid(wk2 * g, f))
         assert doc["classes"][name]["seat_value"] == pytest.approx(expected, rel=0.05)
         # No end-stop contact: the run followed the seat's transfer function, whose peak it reports.
-        peak = f[np.argmax(np.abs(_seat_transmissibility(f)))]
+        peak = f[np.argmax(h)]
         assert doc["classes"][name]["resonance_method"] == "transfer function"
         assert doc["classes"][name]["resonance_frequency_hz"] == pytest.approx(peak, rel=2e-3)
     assert "EM6" in out and "SEAT" in out
@@ -69,10 +69,18 @@ def test_packaged_seat_study_loads_its_platform_file():
     assert study.highpass_hz == 0.0 and study.weighting == "Wk"
 
 
+def _quick(study):
+    """`study` with a short search: the day's properties hold at any design, not at the optimum only."""
+    from dataclasses import replace
+
+    return replace(study, termination=replace(study.termination, max_generations=3),
+                   algorithm=replace(study.algorithm, polish=False))
+
+
 @pytest.fixture(scope="module")
 def day():
-    return operator_exposure(default_record(), load_study("two-unit"), "passive", load_study("seat"), "passive",
-                             exposure_h=4.0)
+    return operator_exposure(default_record(), _quick(load_study("two-unit")), "passive", _quick(load_study("seat")),
+                             "passive", exposure_h=4.0)
 
 
 def test_rigid_is_the_record_evaluated_over_the_window(day):
@@ -114,8 +122,22 @@ def test_the_platform_runs_on_the_unfiltered_record(day):
 
 
 def test_operator_cli_writes_the_configurations(tmp_path, capsys):
+    from platform_suspension.study import paper_study_file
+
+    # The packaged studies with a short search (the same windows and suspensions).
+    platform = paper_study_file("two-unit").read_text()
+    for old, new in (("population_size = 10", "population_size = 5"), ("max_generations = 60", "max_generations = 3"),
+                     ("polish = true", "polish = false")):
+        assert old in platform
+        platform = platform.replace(old, new)
+    (tmp_path / "platform.toml").write_text(platform)
+    seat = paper_study_file("seat").read_text()
+    assert "[optimiser]" not in seat
+    (tmp_path / "seat.toml").write_text(seat + "\n[optimiser]\npopulation_size = 5\nmax_generations = 3\n"
+                                        "polish = false\n")
     path = tmp_path / "day.json"
-    code, out, err = _run(["operator", "--exposure-hours", "6", "--json", str(path)], capsys)
+    code, out, err = _run(["operator", "--exposure-hours", "6", "--platform-study", str(tmp_path / "platform.toml"),
+                           "--seat-study", str(tmp_path / "seat.toml"), "--json", str(path)], capsys)
     assert code == 0, err
     doc = json.loads(path.read_text())
     assert doc["window"] == {"start_s": 10.0, "duration_s": 20.0}
