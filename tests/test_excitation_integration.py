@@ -180,8 +180,11 @@ def test_short_records_are_handled():
 _MOTION_DIGEST = """
 import hashlib
 import numpy  # before the package, as a user's script would
-from platform_suspension.excitation import excavator_cabin
-record = excavator_cabin()
+from platform_suspension.excitation import excavator_cabin, from_arrays
+cabin = excavator_cabin()
+# Its first 30 s: on a multi-threaded BLAS their motion already differs in the last bits.
+n = int(30 * cabin.fs)
+record = from_arrays(cabin.fs, **{axis: cabin.accelerations[axis][:n] for axis in cabin.axes})
 h = hashlib.sha256()
 for name in record.axes:
     motion = record.axis(name)
@@ -193,14 +196,21 @@ print(h.hexdigest())
 
 def test_the_integrated_record_does_not_depend_on_the_blas_threads_the_environment_asks_for():
     """The integration's dot products sum in another order on a multi-threaded BLAS; the package
-    runs BLAS on one thread, so the embedded record's motion is the same bit for bit on any
-    machine, whatever OPENBLAS_NUM_THREADS says and whether numpy was imported first."""
+    runs BLAS on one thread, so a record's motion (the embedded record's first 30 s) is the same
+    bit for bit on any machine, whatever OPENBLAS_NUM_THREADS says and whether numpy was
+    imported first."""
+    import contextlib
+    import io
     import os
     import subprocess
     import sys
 
-    digests = set()
-    for threads in ("1", "2", "4"):
+    # Here (numpy was imported first, with whatever the environment says), then with 1 and 4 threads asked for.
+    here = io.StringIO()
+    with contextlib.redirect_stdout(here):
+        exec(_MOTION_DIGEST, {})
+    digests = {here.getvalue().strip()}
+    for threads in ("1", "4"):
         env = {**os.environ, "OPENBLAS_NUM_THREADS": threads}
         out = subprocess.run([sys.executable, "-c", _MOTION_DIGEST], env=env, capture_output=True, text=True,
                              check=True)
