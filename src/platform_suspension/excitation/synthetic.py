@@ -70,6 +70,7 @@ References
 
 from __future__ import annotations
 
+import functools
 import json
 import math
 import os
@@ -348,44 +349,15 @@ def excavator_cabin(seed: int = DEFAULT_SEED, *, duration_s: float = 162.0, fs: 
     if not isinstance(p, ExcavatorCabinParameters):
         raise InputError(f"parameters must be ExcavatorCabinParameters, got {type(p).__name__}; use load_cabin_parameters()")
 
-    streams = np.random.SeedSequence(int(seed)).spawn(1 + len(AXES))
-    modulation_rng = np.random.Generator(np.random.PCG64(streams[0]))
-    t = np.arange(n) / fs
     f = sfft.rfftfreq(n, 1.0 / fs)
-
-    # Slow modulation shared by the axes: frequency wander u_f (integrated to a phase) and
-    # log-amplitude u_a, both unit-variance with a Gaussian-shaped PSD of width B.
-    mod_psd = np.exp(-0.5 * (f / p.modulation_bandwidth_hz) ** 2)
-    u_f_spec = _random_phase_spectrum(mod_psd, n, fs, modulation_rng)
-    u_a_spec = _random_phase_spectrum(mod_psd, n, fs, modulation_rng)
-    u_f_rms = _rms_of_spectrum(u_f_spec, n)
-    u_a_rms = _rms_of_spectrum(u_a_spec, n)
-    jw = 2j * np.pi * f
-    jw[0] = 1.0  # the DC bin is zero
-    phase_wander = np.zeros(n)
-    if u_f_rms > 0:
-        phase_wander = 2 * np.pi * p.line_width_hz * sfft.irfft(u_f_spec / jw, n) / u_f_rms
-    u_a = sfft.irfft(u_a_spec, n) / u_a_rms if u_a_rms > 0 else np.zeros(n)
-    envelope = np.exp(p.amplitude_variation * u_a - p.amplitude_variation ** 2)
-    phase = 2 * np.pi * p.digging_frequency_hz * t + phase_wander
-
+    ratios = tuple((axis, (1.0,) + p.axes[axis].harmonic_ratios) for axis in AXES if axis in p.axes)
+    parts = _random_parts(int(seed), n, fs, p.digging_frequency_hz, p.line_width_hz, p.modulation_bandwidth_hz,
+                          p.amplitude_variation, ratios)
     accelerations = {}
-    for index, axis in enumerate(AXES):
-        if axis not in p.axes:
-            continue
+    for axis, (digging, digging_rms, phase_factors) in parts.items():
         a = p.axes[axis]
-        rng = np.random.Generator(np.random.PCG64(streams[1 + index]))
-        ratios = (1.0,) + a.harmonic_ratios
-        offsets = rng.uniform(0.0, 2 * np.pi, len(ratios))
-        digging = np.zeros(n)
-        for h, (ratio, offset) in enumerate(zip(ratios, offsets), start=1):
-            if ratio > 0 and h * p.digging_frequency_hz < 0.5 * fs:
-                digging += ratio * np.cos(h * phase + offset)
-        digging *= envelope
-        digging_rms = math.sqrt(float(np.mean(digging ** 2)))
-        digging = digging * (a.digging_rms / digging_rms) if digging_rms > 0 else digging
-        psd = p.broadband_psd(axis, f)
-        broadband = sfft.irfft(_random_phase_spectrum(psd, n, fs, rng), n)
+        digging = digging * (a.digging_rms / digging_rms) if digging_rms > 0 else digging.copy()
+        broadband = sfft.irfft(_phased_spectrum(p.broadband_psd(axis, f), n, fs, phase_factors), n)
         accelerations[axis] = digging + broadband
 
     metadata = {
@@ -399,20 +371,73 @@ def excavator_cabin(seed: int = DEFAULT_SEED, *, duration_s: float = 162.0, fs: 
                   metadata=metadata)
 
 
-def _random_phase_spectrum(psd: np.ndarray, n: int, fs: float, rng: np.random.Generator) -> np.ndarray:
-    """rfft coefficients of sum_k sqrt(2 S(f_k) df) cos(2 pi f_k t + beta_k), beta_k uniform.
+@functools.lru_cache(maxsize=2)
+def _random_parts(seed: int, n: int, fs: float, digging_frequency_hz: float, line_width_hz: float,
+                  modulation_bandwidth_hz: float, amplitude_variation: float, ratios) -> dict:
+    """What the seed draws, per axis of `ratios` ((axis, (1, rho_2, ...)), ...): the digging
+    component before its scale s_i, its RMS, and the broadband's phase factors e^{j beta_k}.
 
-    DC and (for even n) the Nyquist bin are left at zero; phases are drawn for every bin so
-    that the random stream does not depend on the PSD's zeros.
+    They do not depend on the levels (``digging_rms``, the broadband PSD), so a calibration that
+    varies only those draws them once; the arrays are read-only.
+    """
+    import scipy.fft as sfft
+
+    streams = np.random.SeedSequence(seed).spawn(1 + len(AXES))
+    modulation_rng = np.random.Generator(np.random.PCG64(streams[0]))
+    t = np.arange(n) / fs
+    f = sfft.rfftfreq(n, 1.0 / fs)
+
+    # Slow modulation shared by the axes: frequency wander u_f (integrated to a phase) and
+    # log-amplitude u_a, both unit-variance with a Gaussian-shaped PSD of width B.
+    mod_psd = np.exp(-0.5 * (f / modulation_bandwidth_hz) ** 2)
+    u_f_spec = _phased_spectrum(mod_psd, n, fs, _phase_factors(modulation_rng, f.size))
+    u_a_spec = _phased_spectrum(mod_psd, n, fs, _phase_factors(modulation_rng, f.size))
+    u_f_rms = _rms_of_spectrum(u_f_spec, n)
+    u_a_rms = _rms_of_spectrum(u_a_spec, n)
+    jw = 2j * np.pi * f
+    jw[0] = 1.0  # the DC bin is zero
+    phase_wander = np.zeros(n)
+    if u_f_rms > 0:
+        phase_wander = 2 * np.pi * line_width_hz * sfft.irfft(u_f_spec / jw, n) / u_f_rms
+    u_a = sfft.irfft(u_a_spec, n) / u_a_rms if u_a_rms > 0 else np.zeros(n)
+    envelope = np.exp(amplitude_variation * u_a - amplitude_variation ** 2)
+    phase = 2 * np.pi * digging_frequency_hz * t + phase_wander
+
+    parts = {}
+    for axis, axis_ratios in ratios:
+        rng = np.random.Generator(np.random.PCG64(streams[1 + AXES.index(axis)]))
+        offsets = rng.uniform(0.0, 2 * np.pi, len(axis_ratios))
+        digging = np.zeros(n)
+        for h, (ratio, offset) in enumerate(zip(axis_ratios, offsets), start=1):
+            if ratio > 0 and h * digging_frequency_hz < 0.5 * fs:
+                digging += ratio * np.cos(h * phase + offset)
+        digging *= envelope
+        digging_rms = math.sqrt(float(np.mean(digging ** 2)))
+        factors = _phase_factors(rng, f.size)
+        digging.setflags(write=False)
+        factors.setflags(write=False)
+        parts[axis] = (digging, digging_rms, factors)
+    return parts
+
+
+def _phase_factors(rng: np.random.Generator, size: int) -> np.ndarray:
+    """e^{j beta_k} of `size` phases beta_k drawn uniform on [0, 2 pi) (one per bin, whatever the
+    PSD there, so that the random stream does not depend on the PSD's zeros)."""
+    return np.exp(1j * rng.uniform(0.0, 2 * np.pi, size))
+
+
+def _phased_spectrum(psd: np.ndarray, n: int, fs: float, phase_factors: np.ndarray) -> np.ndarray:
+    """rfft coefficients of sum_k sqrt(2 S(f_k) df) cos(2 pi f_k t + beta_k).
+
+    DC and (for even n) the Nyquist bin are left at zero.
     """
     df = fs / n
-    phases = rng.uniform(0.0, 2 * np.pi, psd.size)
     amplitude = np.sqrt(2.0 * np.asarray(psd) * df)
     amplitude[0] = 0.0
     if n % 2 == 0:
         amplitude[-1] = 0.0
     # irfft(X)[m] = (1/n) (X_0 + 2 sum_k Re(X_k e^{j 2 pi k m / n})): X_k = (n/2) c_k e^{j beta_k}.
-    return 0.5 * n * amplitude * np.exp(1j * phases)
+    return 0.5 * n * amplitude * phase_factors
 
 
 def _rms_of_spectrum(spectrum: np.ndarray, n: int) -> float:
