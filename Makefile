@@ -14,8 +14,12 @@ export NUMBA_CACHE_DIR := $(CURDIR)/.numba_cache
 # have every process compile every module it imports again.
 unexport PYTHONDONTWRITEBYTECODE
 
+# pip enters the environment from the interpreter's own pip where it has one (seconds), else by
+# ensurepip; the newest pip then installs (it resolves in about half the time of older ones).
 $(STAMP): pyproject.toml
-	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	test -x $(BIN)/python || $(PYTHON) -m venv --without-pip $(VENV)
+	$(BIN)/python -m pip --version >/dev/null 2>&1 || $(PYTHON) -m pip --python $(BIN)/python install -q pip \
+		|| $(BIN)/python -m ensurepip
 	$(BIN)/python -m pip install -q --upgrade pip
 	$(BIN)/python -m pip install -q --no-compile -e '.[test]'
 	touch $(STAMP)
