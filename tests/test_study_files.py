@@ -217,8 +217,9 @@ for i, argv in enumerate(argvs):
 
 
 def test_a_missing_input_is_told_before_the_compiled_models_load(tmp_path):
-    """A missing study, record or platform file, a folder without records (and an unknown ISO 7096
-    class) is named by a process that has imported neither numba nor the study's platform classes."""
+    """A missing study, record or platform file, a folder without records (an unknown ISO 7096
+    class, a missing --param) is named by a process that has imported neither numba nor the study's
+    platform classes."""
     import subprocess
     import sys
 
@@ -232,6 +233,7 @@ def test_a_missing_input_is_told_before_the_compiled_models_load(tmp_path):
           "nosuch.csv"], "nosuch.csv"),
         (["simulate", "--platform", "seat", "--excitation", "nosuch.csv"], "nosuch.csv"),
         (["seat-test", "--classes", "EM10"], "EM10"),
+        (["simulate", "--suspension", "mr", "--param", "k=4000"], "--param command=..."),
         (["damper", "predict", "spencer_1997_sd1000", "nosuch.csv", "--out", "p.csv"], "nosuch.csv"),
         (["damper", "identify", "nosuch.csv", "--model", "bouc-wen", "--out", "s.toml"], "nosuch.csv"),
         (["fleet", "evaluate", "nosuch_runs", "--suspension", "passive"], "nosuch_runs"),

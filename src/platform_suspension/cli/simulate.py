@@ -133,6 +133,15 @@ def simulate(kind, platform, direction, params, mass, parameter_set, excitation,
         raise InputError("--figures applies to --platform; drop it or simulate a platform file")
     if kind is None:
         raise InputError("give --suspension passive|skyhook|mr (the study's unit) or --platform FILE|NAME")
+    # The arguments are checked before the compiled models load (seconds).
+    if json_path is not None:
+        from .._io import check_output_path
+
+        check_output_path(json_path)
+    check_highpass(highpass)
+    if substeps is not None and substeps < 1:
+        raise InputError(f"--substeps must be a whole number >= 1, got {substeps}; e.g. --substeps 8")
+    values = _parse_params(kind, params)
     from rich.markup import escape
     from rich.table import Table
 
@@ -144,14 +153,6 @@ def simulate(kind, platform, direction, params, mass, parameter_set, excitation,
     from ..study.results import excitation_summary
     from .options import load_record_from_options
 
-    if json_path is not None:
-        from .._io import check_output_path
-
-        check_output_path(json_path)
-    check_highpass(highpass)
-    if substeps is not None and substeps < 1:
-        raise InputError(f"--substeps must be a whole number >= 1, got {substeps}; e.g. --substeps 8")
-    values = _parse_params(kind, params)
     if mass is None:
         mass = DEFAULT_MASS[direction]
     # Every warning (parameter range, loader notes, band limits) is printed as one line below.
