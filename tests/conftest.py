@@ -110,6 +110,20 @@ def shared_sd1000_test():
 
 
 @pytest.fixture(scope="session")
+def short_search():
+    """Factory: ``short_search(study, generations, polish=False)`` is `study` with its search
+    stopped after `generations` generations, polished or not, for a property that holds at any
+    design the search finds, not at the optimum only."""
+    from dataclasses import replace
+
+    def shorten(study, generations, polish=False):
+        return replace(study, termination=replace(study.termination, max_generations=generations),
+                       algorithm=replace(study.algorithm, polish=polish))
+
+    return shorten
+
+
+@pytest.fixture(scope="session")
 def two_unit_study():
     """The packaged two-unit paper study."""
     from platform_suspension.study import load_study

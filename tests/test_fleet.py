@@ -11,6 +11,7 @@ from platform_suspension.errors import InputError
 from platform_suspension.iso2631 import weighted_rms
 from platform_suspension.models import Passive
 from platform_suspension.simulation import simulate_batch
+from platform_suspension.study import load_study
 from platform_suspension.study.fleet import ROW_KEYS, aggregate, evaluate_fleet, optimise_fleet, record_files
 
 
@@ -20,17 +21,6 @@ def _arrays(seed, fs=200.0, duration_s=16.0):
     t = np.arange(n) / fs
     line = np.sin(2 * np.pi * 2.4 * t + rng.uniform(0, 6))
     return fs, {"x": 0.3 * line + rng.normal(0, 0.4, n), "y": 0.2 * line + rng.normal(0, 0.3, n)}
-
-
-def _short_study(generations, polish=True):
-    """The packaged study with its search stopped after `generations` generations, polished or not."""
-    from dataclasses import replace
-
-    from platform_suspension.study import load_study
-
-    packaged = load_study()
-    return replace(packaged, termination=replace(packaged.termination, max_generations=generations),
-                   algorithm=replace(packaged.algorithm, polish=polish))
 
 
 @pytest.fixture(scope="module")
@@ -113,8 +103,8 @@ def test_aggregates():
         aggregate(v, "median")
 
 
-def test_optimise_fleet_one_design_for_all(fleet_dir):
-    opt = optimise_fleet(str(fleet_dir / "run*.csv"), "passive", "x", study=_short_study(2, polish=False),
+def test_optimise_fleet_one_design_for_all(fleet_dir, short_search):
+    opt = optimise_fleet(str(fleet_dir / "run*.csv"), "passive", "x", study=short_search(load_study(), 2),
                          aggregate_by="max", intervals={"c": (400.0, 2000.0)}, duration_s=4.0, seed=1)
     d = opt.to_dict()
     assert set(d) >= {"parameters", "intervals", "window_start_s", "window_duration_s", "aggregate", "rows"}
@@ -176,19 +166,17 @@ def test_a_plate_study_is_refused_in_one_line(fleet_dir, small_study, capsys):
         assert exc.value.code == 2 and err.count("\n") == 1 and "two-unit study" in err, err
 
 
-def test_dask_cluster_gives_bit_identical_rows(fleet_dir):
+def test_dask_cluster_gives_bit_identical_rows(fleet_dir, short_search):
     pytest.importorskip("distributed")
     from platform_suspension.study.pareto import case_problem
     from platform_suspension.study.scheduler import DaskScheduler, LocalScheduler
 
     from dataclasses import replace
 
-    from platform_suspension.study import load_study
-
     files = sorted(fleet_dir.glob("run*.csv"))
     # Bit-identity needs the same few generations on both sides (each a full scheduled evaluation
     # of the population over the fleet, split into blocks over the workers), not a converged optimum.
-    short = _short_study(2)
+    short = short_search(load_study(), 2, polish=True)
     local_ev = evaluate_fleet(files, "mr", {"k": 3500.0, "command": 1.0}, directions=("x", "y"))
     local_opt = optimise_fleet(files, "passive", "x", study=short, duration_s=4.0, seed=2)
     with DaskScheduler(n_workers=2) as dask:
@@ -208,7 +196,7 @@ def test_dask_cluster_gives_bit_identical_rows(fleet_dir):
     np.testing.assert_array_equal(F_dask, p_local.evaluate(X))
 
 
-def test_a_fleet_optimum_over_a_command_interval_beyond_the_sets_range_warns_once(fleet_dir):
+def test_a_fleet_optimum_over_a_command_interval_beyond_the_sets_range_warns_once(fleet_dir, short_search):
     import warnings
 
     from platform_suspension.models import CommandRangeWarning
@@ -216,7 +204,7 @@ def test_a_fleet_optimum_over_a_command_interval_beyond_the_sets_range_warns_onc
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         # A few generations evaluate candidates beyond the range; each would warn again if it could.
-        optimise_fleet(str(fleet_dir / "run*.csv"), "mr", "x", study=_short_study(2, polish=False),
+        optimise_fleet(str(fleet_dir / "run*.csv"), "mr", "x", study=short_search(load_study(), 2),
                        intervals={"command": (0.0, 3.0)}, duration_s=4.0, seed=1)
     texts = [str(w.message) for w in caught if issubclass(w.category, CommandRangeWarning)]
     assert texts == [texts[0]] and texts[0].startswith(
@@ -226,8 +214,6 @@ def test_a_fleet_optimum_over_a_command_interval_beyond_the_sets_range_warns_onc
 def test_a_fleet_optimum_on_its_bounds_is_flagged_and_drawn(fleet_dir, small_study, tmp_path, capsys):
     # Damping confined above the optimum the full interval finds: the optimum must sit on its lower bound.
     # A small search (the study file's population and generations, then the polish) finds both.
-    from platform_suspension.study import load_study
-
     study = small_study("two-unit")
     free = optimise_fleet(str(fleet_dir / "run*.csv"), "passive", "x", study=load_study(study), duration_s=8.0, seed=1)
     c_free = free.parameters["c"]

@@ -69,18 +69,11 @@ def test_packaged_seat_study_loads_its_platform_file():
     assert study.highpass_hz == 0.0 and study.weighting == "Wk"
 
 
-def _quick(study):
-    """`study` with a short search: the day's properties hold at any design, not at the optimum only."""
-    from dataclasses import replace
-
-    return replace(study, termination=replace(study.termination, max_generations=3),
-                   algorithm=replace(study.algorithm, polish=False))
-
-
 @pytest.fixture(scope="module")
-def day():
-    return operator_exposure(default_record(), _quick(load_study("two-unit")), "passive", _quick(load_study("seat")),
-                             "passive", exposure_h=4.0)
+def day(short_search):
+    # A short search: the day's properties hold at any design, not at the optimum only.
+    return operator_exposure(default_record(), short_search(load_study("two-unit"), 3), "passive",
+                             short_search(load_study("seat"), 3), "passive", exposure_h=4.0)
 
 
 def test_rigid_is_the_record_evaluated_over_the_window(day):
