@@ -356,7 +356,8 @@ def excavator_cabin(seed: int = DEFAULT_SEED, *, duration_s: float = 162.0, fs: 
     accelerations = {}
     for axis, (digging, digging_rms, phase_factors) in parts.items():
         a = p.axes[axis]
-        digging = digging * (a.digging_rms / digging_rms) if digging_rms > 0 else digging.copy()
+        if digging_rms > 0:
+            digging = digging * (a.digging_rms / digging_rms)
         broadband = sfft.irfft(_phased_spectrum(p.broadband_psd(axis, f), n, fs, phase_factors), n)
         accelerations[axis] = digging + broadband
 
